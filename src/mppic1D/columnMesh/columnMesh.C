@@ -207,6 +207,18 @@ Foam::mppic1D::columnMesh::columnMesh(const fvMesh& mesh)
         rdx_ = 1/dxMean;
     }
     rh_ = 1/h_;
+
+    // Hat weight tables: adding the zero offset inside leaves
+    // (x - xc_{k-1})/h_k exact
+    wOffset_.setSize(nCells + 1, Zero);
+    wOrigin_.setSize(nCells + 1, xf_[0]);
+    wSlope_.setSize(nCells + 1, Zero);
+    wOffset_[0] = 1;
+    for (label k = 1; k < nCells; ++k)
+    {
+        wOrigin_[k] = xc_[k - 1];
+        wSlope_[k] = rh_[k];
+    }
 }
 
 

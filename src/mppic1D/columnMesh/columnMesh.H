@@ -99,6 +99,11 @@ class columnMesh
         //- Their inverses (the hat weights multiply, not divide)
         scalarField rh_;
 
+        //- Hat weight of a graded column as w_k(x) = wOffset_k + (x -
+        //  wOrigin_k) wSlope_k: (x - xc_{k-1})/h_k inside, 1 on segment 0,
+        //  0 on segment N, with no branch
+        scalarField wOffset_, wOrigin_, wSlope_;
+
         //- Cross-section area [m2]
         scalar area_;
 
@@ -153,11 +158,26 @@ public:
             scalar length() const { return xMax() - xMin(); }
             bool uniform() const { return uniform_; }
 
+
+            //- Inverse cell width of a uniform column
+            scalar rdx() const { return rdx_; }
+
             //- Position in space of axial coordinate x
             vector position(const scalar x) const;
 
 
         // Interpolation (inline, used per parcel)
+
+            //- Segment of a uniform column from s = (x - xc_0)/dx
+            static inline label uniformSegment(const scalar s, const label N);
+
+            //- Upper hat weight of segment k of a uniform column from s
+            static inline scalar uniformWeight
+            (
+                const scalar s,
+                const label k,
+                const label N
+            );
 
             //- Segment k of x: the number of cell centres at or below x
             inline label segment(const scalar x) const;

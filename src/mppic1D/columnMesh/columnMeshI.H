@@ -17,16 +17,37 @@ License
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+inline Foam::label Foam::mppic1D::columnMesh::uniformSegment
+(
+    const scalar s,
+    const label N
+)
+{
+    label k = label(s) + 1;
+    k = k < N ? k : N;
+    return s < 0 ? 0 : k;
+}
+
+
+inline Foam::scalar Foam::mppic1D::columnMesh::uniformWeight
+(
+    const scalar s,
+    const label k,
+    const label N
+)
+{
+    const scalar w = s - scalar(k - 1);
+    return k == 0 ? 1 : (k == N ? 0 : w);
+}
+
+
 inline Foam::label Foam::mppic1D::columnMesh::segment(const scalar x) const
 {
     const label N = xc_.size();
 
     if (uniform_)
     {
-        const scalar s = (x - xc_[0])*rdx_;
-        if (s < 0) return 0;
-        const label k = label(s) + 1;
-        return k < N ? k : N;
+        return uniformSegment((x - xc_[0])*rdx_, N);
     }
 
     // Graded mesh: binary search for the first centre above x
@@ -46,9 +67,11 @@ inline Foam::scalar Foam::mppic1D::columnMesh::upperWeight
     const scalar x
 ) const
 {
-    if (k == 0) return 1;
-    if (k == xc_.size()) return 0;
-    return (x - xc_[k - 1])*rh_[k];
+    if (uniform_)
+    {
+        return uniformWeight((x - xc_[0])*rdx_, k, xc_.size());
+    }
+    return wOffset_[k] + (x - wOrigin_[k])*wSlope_[k];
 }
 
 

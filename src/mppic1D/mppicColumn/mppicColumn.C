@@ -21,6 +21,7 @@ License
 #include "emptyPolyPatch.H"
 #include "wallPolyPatch.H"
 #include "cloud.H"
+#include "thetaRunSum.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -136,28 +137,26 @@ void Foam::mppic1D::mppicColumn::volumeFraction(scalarField& theta) const
     const label N = column_.nCells();
     scalarField pad(N + 2, Zero);
 
-    // Summed as moveParcels sums theta^{n+1}, so that a restart recomputes
-    // the same theta^n to the last bit
+    // Summed as the parcel move sums theta^{n+1} (the same chunks, the
+    // same thetaRunSum), so that a restart recomputes theta^n to the last
+    // bit
     const scalarField& x = parcels_.x();
-    label kT = 0;
-    scalar tLo = 0, tHi = 0;
-    forAll(x, p)
+    const label n = x.size();
+    thetaRunSum sum(pad);
+    label k[chunkSize];
+    scalar w[chunkSize], vol[chunkSize];
+    for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
-        const label k = column_.segment(x[p]);
-        const scalar w = column_.upperWeight(k, x[p]);
-        const scalar vol = parcels_.volume(p);
-        if (k != kT)
+        const label m = min(label(chunkSize), n - p0);
+        for (label j = 0; j < m; ++j)
         {
-            pad[kT] += tLo;
-            pad[kT + 1] += tHi;
-            kT = k;
-            tLo = tHi = 0;
+            k[j] = column_.segment(x[p0 + j]);
+            w[j] = column_.upperWeight(k[j], x[p0 + j]);
+            vol[j] = parcels_.volume(p0 + j);
         }
-        tLo += (1 - w)*vol;
-        tHi += w*vol;
+        sum.add(m, k, w, vol);
     }
-    pad[kT] += tLo;
-    pad[kT + 1] += tHi;
+    sum.finish();
     sumOverProcessors(pad);
 
     theta.setSize(N);
@@ -203,6 +202,7 @@ void Foam::mppic1D::mppicColumn::speciesVolumeFractions
 void Foam::mppic1D::mppicColumn::updateTheta()
 {
     volumeFraction(theta_);
+    nextSumsValid_ = false;
 }
 
 
@@ -231,14 +231,16 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
     (
         getInRangeOrDefault(cloudDict_, "packingTolerance", 0.02, 0, 1)
     ),
+    fusedRequested_
+    (
+        cloudDict_.getOrDefault<Switch>("fusedParcelPass", true)
+    ),
     gx_(0),
     species_(particleSpecies::readAll(cloudDict_)),
     gas_(gasStateModel::New(gasDict_.subDict("equationOfState"))),
     drag_(dragModel::New(cloudDict_.subDict("drag"), gasDict_, rhoS_)),
     stress_(solidsStressModel::New(cloudDict_.subDict("solidsStress"))),
     residual_(0),
-    dt_(0),
-    soundSpeedMax_(0),
     maxParcelSpeed_(0),
     restarted_(false),
     timeSums_(0),
@@ -246,6 +248,9 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
     timeMove_(0),
     parcelSteps_(0),
     steps_(0),
+    fastestStep_(0),
+    dt_(0),
+    soundSpeedMax_(0),
     alpha_
     (
         IOobject
@@ -330,6 +335,9 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
         dimensionedScalar(dimDensity*dimVelocity, Zero)
     )
 {
+    fused_ = false;
+    nextSumsValid_ = false;
+    nextSumsDt_ = 0;
     checkModels();
 
     uniformDimensionedVectorField g
@@ -419,6 +427,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
         << nl
         << "    gas mass " << gasMass() << " kg" << nl << endl;
 
+    selectParcelPass();
     updateFields();
 }
 

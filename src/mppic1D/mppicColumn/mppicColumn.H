@@ -49,6 +49,9 @@ Usage
                        about theta~ per step (0: the paper's [26]) | no | 0
         packingTolerance | the run stops when theta exceeds
                        alphaPacked (1 + packingTolerance) | no | 0.02
+        fusedParcelPass | one pass over the parcels per step where the
+                       drag depends on the species and cell only and
+                       each species has one radius (speed only) | no | true
         species      | dictionary of particleSpecies      | yes |
         drag         | dragModel dictionary               | yes |
         solidsStress | solidsStressModel dictionary       | yes |
@@ -87,6 +90,7 @@ SourceFiles
     mppicColumnStep.C
     mppicColumnIO.C
     mppicColumnParallel.C
+    mppicColumnFused.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -100,6 +104,7 @@ SourceFiles
 #include "solidsStressModel.H"
 #include "gasStateModel.H"
 #include "blockTridiagonal2.H"
+#include "fusedParcelKernel.H"
 #include "IOdictionary.H"
 #include "volFields.H"
 #include "surfaceFields.H"
@@ -120,7 +125,7 @@ class mppicColumn
 public:
 
     //- Parcels evaluated per drag-model call
-    static const label chunkSize = 256;
+    static const label chunkSize = fusedParcelKernel::maxChunk;
 
 
 private:
@@ -154,6 +159,9 @@ private:
 
         //- Relative excess of theta over alphaPacked that stops the run
         const scalar packingTolerance_;
+
+        //- fusedParcelPass as asked for in cloudProperties
+        const bool fusedRequested_;
 
         //- Gravity along the column axis (signed, negative down) [m/s2]
         scalar gx_;
@@ -207,6 +215,10 @@ private:
             scalar timeSums_, timeGrid_, timeMove_, parcelSteps_;
             label steps_;
 
+            //- Parcel work of the fastest step per parcel [s] (the figure
+            //  least disturbed by other load on the machine)
+            scalar fastestStep_;
+
 
         // Work arrays
 
@@ -239,6 +251,41 @@ private:
             //- The grid system and its solution
             blockTridiagonal2 system_;
             Field<vector2D> X_;
+
+
+        // Fused parcel pass (mppicColumnFused.C)
+
+            //- True when the step makes one pass over the parcels
+            bool fused_;
+
+            //- True when nParticle is read per parcel (it varies within
+            //  a species); otherwise speciesVolume_ holds each parcel's
+            bool perParcelNumber_;
+
+            //- Per species: the parcels' radius (as stored, single
+            //  precision) and particle volume of a parcel
+            scalarList speciesRadius_, speciesVolume_;
+
+            //- Per segment and species, for the next step's x~: parcel
+            //  volume and volume times velocity, for v > 0 and v <= 0
+            //  (which selects the upwind cell [33] of the drag)
+            scalarField nextSums_;
+
+            //- theta at the next step's x~, padded
+            scalarField nextPadTheta_;
+
+            //- True when nextSums_ hold the current parcels at time step
+            //  nextSumsDt_
+            bool nextSumsValid_;
+            scalar nextSumsDt_;
+
+            //- Per species and padded cell: 1/(1 + dt D), D/(1 + dt D) and
+            //  dt D/(1 + dt D)
+            scalarField dragB_, dragDb_, dragDtDb_;
+
+            //- [35] as v^{n+1} = B v^n + A, per species, segment and sign
+            //  of v^n (fusedParcelKernel::inputs)
+            scalarField dragBv_, dragA_;
 
 
         // Output fields
@@ -306,6 +353,10 @@ private:
             //- Parcel sums at the provisional positions
             void parcelSums(const scalar dt);
 
+            //- Wall half cells, [A2] and [A6], processor sums and theta(x~)
+            //  from the face sums of either parcel pass
+            void completeSums(const scalar dt);
+
             //- Assemble the grid system, solve, back-substitute
             void solveGrid(const scalar dt);
 
@@ -314,6 +365,30 @@ private:
 
             //- Stop with a clear message on NaN/Inf
             void checkFinite() const;
+
+        // Fused parcel pass: the move of step n also sums the parcels at
+        // the x~ of step n + 1, by species, segment and sign of v, which
+        // are all the face sums need when D is per species and cell
+
+            //- Decide whether the pass can be fused, from the drag model
+            //  and the parcels
+            void selectParcelPass();
+
+            //- Sort key of the parcels: segment, then species
+            void sortKeys(labelList& key) const;
+
+            //- One pass over the parcels: with Move the final update [35]
+            //  and [19], theta^{n+1}, then the sums at the next x~;
+            //  without, the sums only (first step, after a restart or
+            //  transfer, or a changed time step)
+            template<bool Move, bool MultiSpecies, bool PerParcelNumber>
+            void fusedPass(const scalar dt);
+
+            //- Dispatch to the instance of fusedPass
+            void fusedPass(const scalar dt, const bool move);
+
+            //- Drag tables and face sums from nextSums_
+            void fusedSums(const scalar dt);
 
         //- Patch types of the output fields
         wordList scalarPatchTypes() const;
@@ -409,6 +484,9 @@ public:
 
             //- True when started from a written time's parcels
             bool restarted() const { return restarted_; }
+
+            //- True when each step makes one pass over the parcels
+            bool fused() const { return fused_; }
 
             //- Report the cost of the stages so far (ns per parcel-step,
             //  us per grid solve)

@@ -23,6 +23,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "mppicColumn.H"
+#include "thetaRunSum.H"
 #include <chrono>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -143,14 +144,12 @@ void Foam::mppic1D::mppicColumn::provisional
 
 void Foam::mppic1D::mppicColumn::parcelSums(const scalar dt)
 {
-    const label N = column_.nCells();
     const label n = parcels_.size();
     const scalarField& x = parcels_.x();
     const scalarField& v = parcels_.v();
     const List<float>& r = parcels_.radius();
 
     const bool drag = drag_->active();
-    const scalar gx = gx_;
 
     padTheta_ = 0;
     sVol_ = 0;
@@ -223,6 +222,16 @@ void Foam::mppic1D::mppicColumn::parcelSums(const scalar dt)
     sR_[kF] += fR;
     sDr_[kF] += fDr;
     sDv_[kF] += fDrv;
+
+    completeSums(dt);
+}
+
+
+void Foam::mppic1D::mppicColumn::completeSums(const scalar dt)
+{
+    const label N = column_.nCells();
+    const bool drag = drag_->active();
+    const scalar gx = gx_;
 
     // The wall half cells are left out of [A1]-[A6] and [27b]
     for (scalarField* f : {&sVol_, &sR_, &sDr_, &sDv_})
@@ -499,62 +508,54 @@ void Foam::mppic1D::mppicColumn::moveParcels(const scalar dt)
 
     padTheta_ = 0;
     scalar vMax = 0;
-    label kT = 0;
-    scalar tLo = 0, tHi = 0;
+    thetaRunSum thetaNew(padTheta_);
 
     const List<float>& r = parcels_.radius();
-    label seg[chunkSize];
-    scalar w[chunkSize], D[chunkSize];
+    label seg[chunkSize], kNew[chunkSize];
+    scalar w[chunkSize], D[chunkSize], wNew[chunkSize], vol[chunkSize];
 
-    for (label p = 0; p < n; ++p)
+    for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
         // Segment and drag of x~ again, as parcelSums had them: cheaper
         // than storing them per parcel (memory traffic)
-        const label j = p % chunkSize;
-        if (j == 0)
-        {
-            const label m = min(label(chunkSize), n - p);
-            provisionalChunk(m, &x[p], &v[p], &r[p], dt, seg, w, D);
-        }
-        const label k = seg[j];
+        const label m = min(label(chunkSize), n - p0);
+        provisionalChunk(m, &x[p0], &v[p0], &r[p0], dt, seg, w, D);
 
-        // [35], coded with 1/(1 + dt D) and dt D/(1 + dt D) so that
-        // D = 1e20 stays finite
-        scalar vn;
-        if (drag)
+        for (label j = 0; j < m; ++j)
         {
-            const scalar dtD = dt*D[j];
-            const scalar b = 1/(1 + dtD);
-            vn = b*(v[p] + dt*acc_[k]) + dtD*b*uT_[k];
-        }
-        else
-        {
-            vn = v[p] + dt*acc_[k];
+            const label p = p0 + j;
+            const label k = seg[j];
+
+            // [35], coded with 1/(1 + dt D) and dt D/(1 + dt D) so that
+            // D = 1e20 stays finite
+            scalar vn;
+            if (drag)
+            {
+                const scalar dtD = dt*D[j];
+                const scalar b = 1/(1 + dtD);
+                vn = b*(v[p] + dt*acc_[k]) + dtD*b*uT_[k];
+            }
+            else
+            {
+                vn = v[p] + dt*acc_[k];
+            }
+
+            // [19] from x^n, reflected at the walls
+            scalar xn = x[p] + vn*dt;
+            column_.reflect(xn, vn, e);
+            x[p] = xn;
+            v[p] = vn;
+            vMax = max(vMax, mag(vn));
+
+            kNew[j] = column_.segment(xn);
+            wNew[j] = column_.upperWeight(kNew[j], xn);
+            vol[j] = parcels_.volume(p);
         }
 
-        // [19] from x^n, reflected at the walls
-        scalar xn = x[p] + vn*dt;
-        column_.reflect(xn, vn, e);
-        x[p] = xn;
-        v[p] = vn;
-        vMax = max(vMax, mag(vn));
-
-        // theta^{n+1} [23] for the next step, run-length summed
-        const label kn = column_.segment(xn);
-        const scalar w = column_.upperWeight(kn, xn);
-        const scalar vol = parcels_.volume(p);
-        if (kn != kT)
-        {
-            padTheta_[kT] += tLo;
-            padTheta_[kT + 1] += tHi;
-            kT = kn;
-            tLo = tHi = 0;
-        }
-        tLo += (1 - w)*vol;
-        tHi += w*vol;
+        // theta^{n+1} [23] for the next step
+        thetaNew.add(m, kNew, wNew, vol);
     }
-    padTheta_[kT] += tLo;
-    padTheta_[kT + 1] += tHi;
+    thetaNew.finish();
 
     maxParcelSpeed_ = returnReduce(vMax, maxOp<scalar>());
 
@@ -638,6 +639,8 @@ void Foam::mppic1D::mppicColumn::reportTiming() const
         << " ns per parcel-step (sums " << 1e9*timeSums_/max(ps, 1.0)
         << ", move " << 1e9*timeMove_/max(ps, 1.0) << ", this processor)"
         << nl
+        << "    fastest step " << 1e9*fastestStep_
+        << " ns per parcel-step (this processor)" << nl
         << "    grid solve " << 1e6*timeGrid_/steps_ << " us per step, "
         << 1e9*timeGrid_/(steps_*column_.nCells()) << " ns per cell" << nl
         << endl;
@@ -680,31 +683,61 @@ void Foam::mppic1D::mppicColumn::evolve()
     // Keep the parcels sorted along the column: the run-length sums then
     // touch memory once per segment. Scheduled by the time index, so a
     // restart sorts at the same steps as the uninterrupted run
-    const label timeIndex = column_.mesh().time().timeIndex();
-    if (sortInterval_ > 0 && timeIndex % sortInterval_ == 0)
-    {
-        labelList key(parcels_.size());
-        forAll(key, p) key[p] = column_.segment(parcels_.x()[p]);
-        parcels_.sort(key, N + 1);
-    }
-
     typedef std::chrono::steady_clock clock;
     auto seconds = [](clock::time_point a, clock::time_point b)
     {
         return std::chrono::duration<double>(b - a).count();
     };
     const clock::time_point t0 = clock::now();
+
+    // The fused pass sums the parcels at x~ during the last move; without
+    // that move (first step, restart, transfer, new time step) one pass
+    // of sums only, in the parcels' order before the sort below, as the
+    // uninterrupted run had them: a restart then repeats it bit for bit
+    if (fused_ && !(nextSumsValid_ && nextSumsDt_ == dt))
+    {
+        fusedPass(dt, false);
+    }
+
+    const label timeIndex = column_.mesh().time().timeIndex();
+    if (sortInterval_ > 0 && timeIndex % sortInterval_ == 0)
+    {
+        labelList key;
+        sortKeys(key);
+        parcels_.sort(key, (N + 1)*species_.size());
+    }
+
     gridStateAtN();
-    parcelSums(dt);
+    if (fused_)
+    {
+        fusedSums(dt);
+    }
+    else
+    {
+        parcelSums(dt);
+    }
     const clock::time_point t1 = clock::now();
     solveGrid(dt);
     const clock::time_point t2 = clock::now();
     const label nParcels = parcels_.size();
-    moveParcels(dt);
+    if (fused_)
+    {
+        fusedPass(dt, true);
+    }
+    else
+    {
+        moveParcels(dt);
+    }
     const clock::time_point t3 = clock::now();
     timeSums_ += seconds(t0, t1);
     timeGrid_ += seconds(t1, t2);
     timeMove_ += seconds(t2, t3);
+    if (nParcels > 0)
+    {
+        const scalar perParcel =
+            (seconds(t0, t1) + seconds(t2, t3))/nParcels;
+        fastestStep_ = steps_ ? min(fastestStep_, perParcel) : perParcel;
+    }
     parcelSteps_ += nParcels;
     ++steps_;
     checkFinite();

@@ -17,21 +17,6 @@ License
 
 #include "parcelArrays.H"
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
-
-namespace
-{
-
-template<class ListType>
-void permute(const Foam::labelList& dest, ListType& f)
-{
-    const ListType tmp(f);
-    forAll(dest, p) f[dest[p]] = tmp[p];
-}
-
-} // End anonymous namespace
-
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::mppic1D::parcelArrays::setSize(const label n)
@@ -44,27 +29,43 @@ void Foam::mppic1D::parcelArrays::setSize(const label n)
 }
 
 
-void Foam::mppic1D::parcelArrays::sort(const labelList& key, const label nKeys)
+void Foam::mppic1D::parcelArrays::sort(labelList& key, const label nKeys)
 {
-    // Destination of each parcel: counting sort, stable
-    labelList start(nKeys + 1, Zero);
-    forAll(key, p) ++start[key[p] + 1];
-    for (label k = 0; k < nKeys; ++k) start[k + 1] += start[k];
-
-    labelList dest(key.size());
+    // Already in order (the usual case between sorts): nothing to do
     bool sorted = true;
-    forAll(key, p)
+    for (label p = 1; p < key.size(); ++p)
     {
-        dest[p] = start[key[p]]++;
-        sorted = sorted && dest[p] == p;
+        sorted = sorted & (key[p - 1] <= key[p]);
     }
     if (sorted) return;
 
-    permute(dest, x_);
-    permute(dest, v_);
-    permute(dest, nParticle_);
-    permute(dest, radius_);
-    permute(dest, typeId_);
+    // Destination of each parcel, in place of its key: counting sort,
+    // stable
+    labelList start(nKeys + 1, Zero);
+    forAll(key, p) ++start[key[p] + 1];
+    for (label k = 0; k < nKeys; ++k) start[k + 1] += start[k];
+    labelList& dest = key;
+    forAll(dest, p)
+    {
+        dest[p] = start[dest[p]]++;
+    }
+
+    // Permute in place by following the cycles: no copy of the arrays (the
+    // memory a sort needs is the key list only), and for nearly sorted
+    // parcels the cycles are short and local
+    forAll(dest, p)
+    {
+        while (dest[p] != p)
+        {
+            const label q = dest[p];
+            std::swap(x_[p], x_[q]);
+            std::swap(v_[p], v_[q]);
+            std::swap(nParticle_[p], nParticle_[q]);
+            std::swap(radius_[p], radius_[q]);
+            std::swap(typeId_[p], typeId_[q]);
+            std::swap(dest[p], dest[q]);
+        }
+    }
 }
 
 

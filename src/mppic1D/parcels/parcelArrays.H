@@ -93,8 +93,9 @@ public:
         //- Resize all arrays, keeping the first parcels
         void setSize(const label n);
 
-        //- Stable counting sort of the parcels by key (0 <= key < nKeys)
-        void sort(const labelList& key, const label nKeys);
+        //- Stable counting sort of the parcels by key (0 <= key < nKeys),
+        //  in place; key is overwritten
+        void sort(labelList& key, const label nKeys);
 
         //- Particle volume carried by parcel p, N_p 4/3 pi r^3 [m3]
         inline scalar volume(const label p) const;

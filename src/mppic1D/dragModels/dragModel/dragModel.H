@@ -130,6 +130,14 @@ public:
             return false;
         }
 
+        //- True when D depends on the radius and the cell's void fraction
+        //  only (not on the slip or the gas density at the parcel): the
+        //  cloud may then evaluate it once per species and cell
+        virtual bool cellwise() const
+        {
+            return !needsSlip();
+        }
+
         //- Per-cell work of a step, given the void fraction of each cell
         //  (the parcel evaluation then indexes this list): transcendental
         //  functions of eps are evaluated per cell, not per parcel

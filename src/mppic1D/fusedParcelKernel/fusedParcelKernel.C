@@ -1,0 +1,248 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | mppicDenseFoam: 1D MP-PIC for dense
+     \\/     M anipulation  | particulate flows (Andrews & O'Rourke 1996)
+-------------------------------------------------------------------------------
+License
+    This file is part of mppicDenseFoam, built on OpenFOAM.
+
+    mppicDenseFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fusedParcelKernel.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using Foam::label;
+using Foam::scalar;
+using Foam::mppic1D::columnMesh;
+
+// columnMesh::reflected, as selects
+inline scalar reflected(scalar y, const scalar lo, const scalar hi)
+{
+    y = y < lo ? 2*lo - y : y;
+    y = y > hi ? 2*hi - y : y;
+    return y < lo ? lo : y;
+}
+
+
+// The loop of moveUniform, for one species or several (without the
+// branch on the species inside the loop, which would stop vectorisation)
+template<bool MultiSpecies>
+__attribute__((always_inline)) inline void moveUniformLoop
+(
+    const label m,
+    scalar* __restrict__ x,
+    scalar* __restrict__ v,
+    const label* __restrict__ id,
+    const label N,
+    const scalar lo,
+    const scalar hi,
+    const scalar xc0,
+    const scalar rdx,
+    const scalar dt,
+    const scalar e,
+    const scalar* __restrict__ B,
+    const scalar* __restrict__ A,
+    label* __restrict__ kNew,
+    scalar* __restrict__ wNew,
+    label* __restrict__ kNext,
+    scalar* __restrict__ wNext
+)
+{
+    // Four short loops rather than one long one: each iteration's chain
+    // of dependent operations is short, so the processor overlaps many
+    // (one long loop measured 1.5x slower). The tables are read only and
+    // the arrays distinct.
+    label c[Foam::mppic1D::fusedParcelKernel::maxChunk];
+
+    // [35] with the D of x~ [24] and its upwind cell [33]
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        const label s = MultiSpecies ? id[j] : 0;
+        const scalar st = (reflected(x[j] + v[j]*dt, lo, hi) - xc0)*rdx;
+        const label k = columnMesh::uniformSegment(st, N);
+        c[j] = 2*(s*(N + 1) + k) + (v[j] > 0 ? 1 : 0);
+    }
+
+    // [19], reflected as columnMesh::reflect
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        scalar vp = B[c[j]]*v[j] + A[c[j]];
+        scalar xp = x[j] + vp*dt;
+        const bool below = xp < lo;
+        xp = below ? 2*lo - xp : xp;
+        vp = below ? -e*vp : vp;
+        const bool above = xp > hi;
+        xp = above ? 2*hi - xp : xp;
+        vp = above ? -e*vp : vp;
+        xp = xp < lo ? lo : xp;
+        x[j] = xp;
+        v[j] = vp;
+    }
+
+    // Segment and weight of x^{n+1} and of the next x~
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        const scalar sn = (x[j] - xc0)*rdx;
+        const label kn = columnMesh::uniformSegment(sn, N);
+        kNew[j] = kn;
+        wNew[j] = columnMesh::uniformWeight(sn, kn, N);
+    }
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        const scalar s2 = (reflected(x[j] + v[j]*dt, lo, hi) - xc0)*rdx;
+        const label k2 = columnMesh::uniformSegment(s2, N);
+        kNext[j] = k2;
+        wNext[j] = columnMesh::uniformWeight(s2, k2, N);
+    }
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::mppic1D::fusedParcelKernel::fusedParcelKernel(const columnMesh& column)
+:
+    column_(column),
+    N_(column.nCells()),
+    lo_(column.xMin()),
+    hi_(column.xMax()),
+    xc0_(column.xc()[0]),
+    rdx_(column.uniform() ? column.rdx() : 0)
+{}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+__attribute__((target_clones("avx512f", "default")))
+void Foam::mppic1D::fusedParcelKernel::moveUniform
+(
+    const label p0,
+    const label m,
+    scalar* __restrict__ x,
+    scalar* __restrict__ v,
+    const inputs& in,
+    const outputs& out
+) const
+{
+    if (in.typeId)
+    {
+        moveUniformLoop<true>
+        (
+            m, x + p0, v + p0, in.typeId + p0, N_, lo_, hi_, xc0_, rdx_,
+            in.dt, in.e, in.B, in.A, out.kNew, out.wNew, out.kNext,
+            out.wNext
+        );
+    }
+    else
+    {
+        moveUniformLoop<false>
+        (
+            m, x + p0, v + p0, nullptr, N_, lo_, hi_, xc0_, rdx_,
+            in.dt, in.e, in.B, in.A, out.kNew, out.wNew, out.kNext,
+            out.wNext
+        );
+    }
+}
+
+
+void Foam::mppic1D::fusedParcelKernel::moveGraded
+(
+    const label p0,
+    const label m,
+    scalar* __restrict__ x,
+    scalar* __restrict__ v,
+    const inputs& in,
+    const outputs& out
+) const
+{
+    const label N = N_;
+    for (label j = 0; j < m; ++j)
+    {
+        const label p = p0 + j;
+        const label s = in.typeId ? in.typeId[p] : 0;
+        scalar xp = x[p];
+        scalar vp = v[p];
+
+        const scalar xt = column_.reflected(xp + vp*in.dt);
+        const label k = column_.segment(xt);
+        const label c = 2*(s*(N + 1) + k) + (vp > 0 ? 1 : 0);
+        vp = in.B[c]*vp + in.A[c];
+
+        xp = xp + vp*in.dt;
+        column_.reflect(xp, vp, in.e);
+        x[p] = xp;
+        v[p] = vp;
+
+        const label kn = column_.segment(xp);
+        out.kNew[j] = kn;
+        out.wNew[j] = column_.upperWeight(kn, xp);
+
+        const scalar xt2 = column_.reflected(xp + vp*in.dt);
+        const label k2 = column_.segment(xt2);
+        out.kNext[j] = k2;
+        out.wNext[j] = column_.upperWeight(k2, xt2);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::mppic1D::fusedParcelKernel::move
+(
+    const label p0,
+    const label m,
+    scalar* x,
+    scalar* v,
+    const inputs& in,
+    const outputs& out
+) const
+{
+    if (column_.uniform())
+    {
+        moveUniform(p0, m, x, v, in, out);
+    }
+    else
+    {
+        moveGraded(p0, m, x, v, in, out);
+    }
+}
+
+
+void Foam::mppic1D::fusedParcelKernel::locateNext
+(
+    const label p0,
+    const label m,
+    const scalar* x,
+    const scalar* v,
+    const scalar dt,
+    const outputs& out
+) const
+{
+    for (label j = 0; j < m; ++j)
+    {
+        const label p = p0 + j;
+        const scalar xt = column_.reflected(x[p] + v[p]*dt);
+        const label k = column_.segment(xt);
+        out.kNext[j] = k;
+        out.wNext[j] = column_.upperWeight(k, xt);
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,171 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | mppicDenseFoam: 1D MP-PIC for dense
+     \\/     M anipulation  | particulate flows (Andrews & O'Rourke 1996)
+-------------------------------------------------------------------------------
+License
+    This file is part of mppicDenseFoam, built on OpenFOAM.
+
+    mppicDenseFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::mppic1D::fusedParcelKernel
+
+Description
+    The arithmetic of the fused parcel pass over a chunk of parcels, with
+    no sums: the final update [35] and [19] with the D of x~ [24] and its
+    upwind cell [33], then the segment and hat weight of x^{n+1} (for
+    theta^{n+1} [23]) and of the next step's x~ (for its sums [40],
+    [A1]-[A6]). The caller sums the chunk's results in parcel order.
+
+    On a uniform column the loop has no branch and no call and two table
+    look-ups a parcel, so it vectorises; on processors that have them it
+    runs in 512-bit vectors (function clones chosen at load time). Its
+    segments and weights equal columnMesh's segment and upperWeight to the
+    last bit (the library is built without floating-point contraction),
+    so that theta summed from them is what a restart recomputes. A graded
+    column uses columnMesh's binary search.
+
+SourceFiles
+    fusedParcelKernel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef mppic1D_fusedParcelKernel_H
+#define mppic1D_fusedParcelKernel_H
+
+#include "columnMesh.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace mppic1D
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class fusedParcelKernel Declaration
+\*---------------------------------------------------------------------------*/
+
+class fusedParcelKernel
+{
+public:
+
+    //- Largest chunk of parcels a call takes
+    static const label maxChunk = 256;
+
+    //- Per-step inputs
+    struct inputs
+    {
+        //- Time step [s] and wall restitution
+        scalar dt, e;
+
+        //- [35] as v^{n+1} = B v^n + A, per species, segment and sign of
+        //  v^n (index 2 (s (N + 1) + k) + (v > 0)): B = 1/(1 + dt D) and
+        //  A = B dt a_k + dt D/(1 + dt D) u~_k, with the D of the upwind
+        //  cell [33] and the non-drag acceleration a_k of segment k
+        const scalar* B;
+        const scalar* A;
+
+        //- Species of each parcel (null: one species)
+        const label* typeId;
+    };
+
+    //- Per-parcel results of a chunk
+    struct outputs
+    {
+        //- Segment and upper hat weight of x^{n+1}
+        label* kNew;
+        scalar* wNew;
+
+        //- Segment and upper hat weight of the next step's x~
+        label* kNext;
+        scalar* wNext;
+    };
+
+
+private:
+
+    // Private Data
+
+        const columnMesh& column_;
+
+        //- Uniform-column constants
+        const label N_;
+        const scalar lo_, hi_, xc0_, rdx_;
+
+
+    // Private Member Functions
+
+        //- Chunk on a uniform column: branch-free, vectorised
+        void moveUniform
+        (
+            const label p0,
+            const label m,
+            scalar* __restrict__ x,
+            scalar* __restrict__ v,
+            const inputs& in,
+            const outputs& out
+        ) const;
+
+        //- Chunk on a graded column
+        void moveGraded
+        (
+            const label p0,
+            const label m,
+            scalar* __restrict__ x,
+            scalar* __restrict__ v,
+            const inputs& in,
+            const outputs& out
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        explicit fusedParcelKernel(const columnMesh& column);
+
+
+    // Member Functions
+
+        //- Move parcels p0 .. p0 + m - 1 and locate their x^{n+1} and next
+        //  x~ (outputs indexed 0 .. m - 1)
+        void move
+        (
+            const label p0,
+            const label m,
+            scalar* x,
+            scalar* v,
+            const inputs& in,
+            const outputs& out
+        ) const;
+
+        //- Locate the next x~ only (the parcels do not move)
+        void locateNext
+        (
+            const label p0,
+            const label m,
+            const scalar* x,
+            const scalar* v,
+            const scalar dt,
+            const outputs& out
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace mppic1D
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

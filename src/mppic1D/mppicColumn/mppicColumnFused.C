@@ -1,0 +1,356 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | mppicDenseFoam: 1D MP-PIC for dense
+     \\/     M anipulation  | particulate flows (Andrews & O'Rourke 1996)
+-------------------------------------------------------------------------------
+License
+    This file is part of mppicDenseFoam, built on OpenFOAM.
+
+    mppicDenseFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+Description
+    The fused parcel pass: one pass over the parcels per step.
+
+    When D [6] depends on the parcel's species and its upwind cell [33]
+    only (no Re term, one radius per species), every parcel of a species
+    in segment k with v > 0 has the D of padded cell k + 1, and with
+    v <= 0 that of cell k. The face sums [A1]-[A6] then follow from four
+    sums per segment and species, sum vol and sum vol v for either sign,
+    and these need no grid state: the move of step n forms them at the
+    x~ = x^{n+1} + v^{n+1} dt of step n + 1. Each parcel is read and
+    written once per step instead of read twice (sums, then move) with the
+    drag evaluated twice.
+
+    The parcels' new x, v and the face sums agree with those of
+    moveParcels and parcelSums to round-off (the same D; the terms are
+    grouped differently).
+
+\*---------------------------------------------------------------------------*/
+
+#include "mppicColumn.H"
+#include "fusedParcelKernel.H"
+#include "thetaRunSum.H"
+#include "faceRunSum.H"
+#include <algorithm>
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::mppic1D::mppicColumn::selectParcelPass()
+{
+    const label nS = species_.size();
+    fused_ = false;
+    perParcelNumber_ = false;
+    nextSumsValid_ = false;
+    speciesRadius_.setSize(nS);
+    speciesVolume_.setSize(nS);
+
+    // Radius and nParticle range of each species over all processors
+    scalarField rMin(nS, GREAT), rMax(nS, -GREAT);
+    scalarField nMin(nS, GREAT), nMax(nS, -GREAT);
+    const List<float>& r = parcels_.radius();
+    const scalarField& nP = parcels_.nParticle();
+    const labelList& id = parcels_.typeId();
+    forAll(r, p)
+    {
+        const label s = id[p];
+        rMin[s] = min(rMin[s], scalar(r[p]));
+        rMax[s] = max(rMax[s], scalar(r[p]));
+        nMin[s] = min(nMin[s], nP[p]);
+        nMax[s] = max(nMax[s], nP[p]);
+    }
+    for (scalarField* f : {&rMin, &nMin})
+    {
+        Pstream::listCombineGather(*f, minEqOp<scalar>());
+        Pstream::listCombineScatter(*f);
+    }
+    for (scalarField* f : {&rMax, &nMax})
+    {
+        Pstream::listCombineGather(*f, maxEqOp<scalar>());
+        Pstream::listCombineScatter(*f);
+    }
+
+    bool oneRadius = true;
+    forAll(species_, s)
+    {
+        // A species without parcels takes its own radius (never used)
+        if (rMin[s] > rMax[s])
+        {
+            rMin[s] = rMax[s] = scalar(float(species_[s].radius()));
+            nMin[s] = nMax[s] = 0;
+        }
+        oneRadius = oneRadius && rMin[s] == rMax[s];
+        perParcelNumber_ = perParcelNumber_ || nMin[s] != nMax[s];
+        speciesRadius_[s] = rMin[s];
+
+        // As parcelArrays::volume evaluates it, to the last bit
+        const scalar rs = speciesRadius_[s];
+        speciesVolume_[s] = nMin[s]*(4.0/3.0*M_PI)*rs*rs*rs;
+    }
+
+    const bool cellwise = !drag_->active() || drag_->cellwise();
+    fused_ = fusedRequested_ && cellwise && oneRadius;
+
+    Info<< "Parcel pass: ";
+    if (fused_)
+    {
+        Info<< "fused (one pass a step; drag per species and cell"
+            << (perParcelNumber_ ? ", nParticle per parcel" : "") << ")";
+    }
+    else
+    {
+        Info<< "two passes (sums, then move)";
+        if (!fusedRequested_)
+        {
+            Info<< ": fusedParcelPass false";
+        }
+        else if (!cellwise)
+        {
+            Info<< ": the drag depends on the slip velocity";
+        }
+        else
+        {
+            Info<< ": radii vary within a species";
+        }
+    }
+    Info<< nl << endl;
+}
+
+
+void Foam::mppic1D::mppicColumn::sortKeys(labelList& key) const
+{
+    const label nS = species_.size();
+    const scalarField& x = parcels_.x();
+    const labelList& id = parcels_.typeId();
+    key.setSize(x.size());
+    forAll(key, p)
+    {
+        key[p] = column_.segment(x[p])*nS + id[p];
+    }
+}
+
+
+template<bool Move, bool MultiSpecies, bool PerParcelNumber>
+void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
+{
+    const label N = column_.nCells();
+    const label nS = species_.size();
+    const label n = parcels_.size();
+    scalar* x = parcels_.x().data();
+    scalar* v = parcels_.v().data();
+    const scalar* nP = parcels_.nParticle().cdata();
+    const label* id = parcels_.typeId().cdata();
+    const scalar* rS = speciesRadius_.cdata();
+    const scalar* volS = speciesVolume_.cdata();
+
+    // [35] as v^{n+1} = B v^n + A per species, segment and sign of v^n
+    if (Move)
+    {
+        dragBv_.setSize(2*nS*(N + 1));
+        dragA_.setSize(2*nS*(N + 1));
+        for (label sp = 0; sp < nS; ++sp)
+        {
+            for (label k = 0; k <= N; ++k)
+            {
+                for (label up = 0; up < 2; ++up)
+                {
+                    const label c = sp*(N + 2) + k + up;
+                    const label i = 2*(sp*(N + 1) + k) + up;
+                    dragBv_[i] = dragB_[c];
+                    dragA_[i] = dragB_[c]*(dt*acc_[k]) + dragDtDb_[c]*uT_[k];
+                }
+            }
+        }
+    }
+
+    nextSums_.setSize(4*(N + 1)*nS);
+    nextPadTheta_.setSize(N + 2);
+    nextSums_ = 0;
+    nextPadTheta_ = 0;
+    if (Move)
+    {
+        padTheta_ = 0;
+    }
+
+    const fusedParcelKernel kernel(column_);
+    const fusedParcelKernel::inputs in
+    {
+        dt, restitution_, dragBv_.cdata(), dragA_.cdata(),
+        MultiSpecies ? id : nullptr
+    };
+    label kNew[chunkSize], kNext[chunkSize];
+    scalar wNew[chunkSize], wNext[chunkSize], vol[chunkSize];
+    const fusedParcelKernel::outputs out{kNew, wNew, kNext, wNext};
+    if (!MultiSpecies && !PerParcelNumber)
+    {
+        std::fill(vol, vol + chunkSize, volS[0]);
+    }
+
+    // theta^{n+1} [23] at x^{n+1}; at the next x~, theta [40] and the
+    // face sums
+    thetaRunSum thetaNew(padTheta_);
+    thetaRunSum thetaNext(nextPadTheta_);
+    faceRunSum faceNext(nextSums_, nS);
+    scalar vMax[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+
+    for (label p0 = 0; p0 < n; p0 += chunkSize)
+    {
+        const label m = min(label(chunkSize), n - p0);
+        if (Move)
+        {
+            kernel.move(p0, m, x, v, in, out);
+        }
+        else
+        {
+            kernel.locateNext(p0, m, x, v, dt, out);
+        }
+
+        // Parcel volumes as parcelArrays::volume evaluates them
+        if (MultiSpecies || PerParcelNumber)
+        {
+            for (label j = 0; j < m; ++j)
+            {
+                const label sp = MultiSpecies ? id[p0 + j] : 0;
+                vol[j] =
+                    PerParcelNumber
+                  ? nP[p0 + j]*(4.0/3.0*M_PI)*rS[sp]*rS[sp]*rS[sp]
+                  : volS[sp];
+            }
+        }
+
+        if (Move)
+        {
+            for (label j = 0; j < m; ++j)
+            {
+                vMax[j & 7] = max(vMax[j & 7], mag(v[p0 + j]));
+            }
+            thetaNew.add(m, kNew, wNew, vol);
+        }
+        thetaNext.add(m, kNext, wNext, vol);
+        faceNext.add(m, kNext, MultiSpecies ? id + p0 : nullptr, vol, v + p0);
+    }
+    thetaNext.finish();
+    faceNext.finish();
+    nextSumsValid_ = true;
+    nextSumsDt_ = dt;
+
+    if (!Move) return;
+
+    thetaNew.finish();
+    maxParcelSpeed_ =
+        returnReduce(*std::max_element(vMax, vMax + 8), maxOp<scalar>());
+
+    if (Pstream::parRun() && transferParcels())
+    {
+        // As moveParcels; the sums of the parcels that moved to another
+        // processor are formed again there, in its order
+        volumeFraction(theta_);
+        nextSumsValid_ = false;
+        return;
+    }
+    sumOverProcessors(padTheta_);
+
+    const scalar A = column_.area();
+    forAll(theta_, i)
+    {
+        theta_[i] = padTheta_[i + 1]/(A*column_.dx()[i]);
+    }
+}
+
+
+void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt, const bool move)
+{
+    const bool multi = species_.size() > 1;
+    const bool number = perParcelNumber_;
+
+    #define callFusedPass(M)                                                 \
+        if (multi && number) fusedPass<M, true, true>(dt);                   \
+        else if (multi) fusedPass<M, true, false>(dt);                       \
+        else if (number) fusedPass<M, false, true>(dt);                      \
+        else fusedPass<M, false, false>(dt);
+
+    if (move)
+    {
+        callFusedPass(true)
+    }
+    else
+    {
+        callFusedPass(false)
+    }
+
+    #undef callFusedPass
+}
+
+
+void Foam::mppic1D::mppicColumn::fusedSums(const scalar dt)
+{
+    const label N = column_.nCells();
+    const label nS = species_.size();
+    const bool drag = drag_->active();
+
+    // D of each species in each padded cell: the drag model's own
+    // per-parcel evaluation, given one parcel per cell
+    dragB_.setSize(nS*(N + 2));
+    dragDb_.setSize(nS*(N + 2));
+    dragDtDb_.setSize(nS*(N + 2));
+    if (drag)
+    {
+        List<float> r(N + 2);
+        scalarField zero(N + 2, Zero), D(N + 2);
+        labelList cell(identity(N + 2));
+        forAll(species_, s)
+        {
+            r = float(speciesRadius_[s]);
+            drag_->D(N + 2, r.cdata(), zero.cdata(), padRhoG_.cdata(),
+                cell.cdata(), D.data());
+            for (label c = 0; c < N + 2; ++c)
+            {
+                // As parcelSums and moveParcels code them
+                const scalar dtD = dt*D[c];
+                const scalar bc = 1/(1 + dtD);
+                dragB_[s*(N + 2) + c] = bc;
+                dragDb_[s*(N + 2) + c] = D[c]*bc;
+                dragDtDb_[s*(N + 2) + c] = dtD*bc;
+            }
+        }
+    }
+    else
+    {
+        dragB_ = 1;
+        dragDb_ = 0;
+        dragDtDb_ = 0;
+    }
+
+    // Face sums: segment k's parcels with v > 0 take the D of padded cell
+    // k + 1, the others that of cell k
+    padTheta_ = nextPadTheta_;
+    sVol_ = 0;
+    sR_ = 0;
+    sDr_ = 0;
+    sDv_ = 0;
+    sFr_ = 0;
+    for (label k = 0; k <= N; ++k)
+    {
+        for (label s = 0; s < nS; ++s)
+        {
+            const scalar* f = &nextSums_[4*(k*nS + s)];
+            sVol_[k] += f[0] + f[1];
+            if (drag)
+            {
+                const label up = s*(N + 2) + k + 1, dn = s*(N + 2) + k;
+                sR_[k] += dragB_[up]*f[0] + dragB_[dn]*f[1];
+                sDr_[k] += dragDb_[up]*f[0] + dragDb_[dn]*f[1];
+                sDv_[k] += dragDb_[up]*f[2] + dragDb_[dn]*f[3];
+            }
+        }
+    }
+
+    completeSums(dt);
+}
+
+
+// ************************************************************************* //

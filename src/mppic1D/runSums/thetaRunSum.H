@@ -1,0 +1,101 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | mppicDenseFoam: 1D MP-PIC for dense
+     \\/     M anipulation  | particulate flows (Andrews & O'Rourke 1996)
+-------------------------------------------------------------------------------
+License
+    This file is part of mppicDenseFoam, built on OpenFOAM.
+
+    mppicDenseFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::mppic1D::thetaRunSum
+
+Description
+    Sum of hat-weighted parcel volumes into the padded cells (theta [23],
+    [40]), chunk by chunk, in parcel order.
+
+    Consecutive parcels of one segment (the parcels are kept sorted) add
+    into registers, and a segment's total goes to memory once per run. A
+    chunk whose parcels all lie in one segment is summed in eight lanes
+    (vectorised) and the lanes added in a fixed order: the result depends
+    on the parcels and the chunk boundaries only, so every caller (the
+    parcel move, a restart) that sums the same parcels in the same chunks
+    gets the same bits.
+
+SourceFiles
+    thetaRunSum.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef mppic1D_thetaRunSum_H
+#define mppic1D_thetaRunSum_H
+
+#include "scalarField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace mppic1D
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class thetaRunSum Declaration
+\*---------------------------------------------------------------------------*/
+
+class thetaRunSum
+{
+    // Private Data
+
+        //- Padded cell sums (index = cell + 1; segment k adds to k, k + 1)
+        scalarField& pad_;
+
+        //- Segment of the current run and its lower and upper sums
+        label k_;
+        scalar lo_, hi_;
+
+
+    // Private Member Functions
+
+        //- Close the current run and start one in segment k
+        inline void start(const label k);
+
+
+public:
+
+    // Constructors
+
+        //- Add to pad (not zeroed here)
+        explicit thetaRunSum(scalarField& pad);
+
+
+    // Member Functions
+
+        //- Add m parcels: segment k, upper weight w, volume vol
+        void add
+        (
+            const label m,
+            const label* k,
+            const scalar* w,
+            const scalar* vol
+        );
+
+        //- Write the last run into the padded cells
+        void finish();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace mppic1D
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

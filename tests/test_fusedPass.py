@@ -1,0 +1,139 @@
+"""The fused parcel pass (one pass over the parcels a step) against the
+two-pass scheme (sums, then move; fusedParcelPass false), case by case:
+
+- granular sedimentation (one species, uniform column), binary separation
+  (two species), the gmsh graded column (the graded kernel) and a slug of
+  one species in two sets with different nParticle (nParticle read per
+  parcel), each run 1 s both ways: theta, gas mass per volume and parcel
+  positions agree to round-off amplified over the steps (tolerance 1e-9
+  relative; the terms of the face sums are grouped differently, nothing
+  else differs);
+- the log names the pass each case gets, and why two passes: the tertiary
+  mixture's Re^(2/3) drag depends on the slip velocity, and the
+  distributed radii vary within a species.
+"""
+import os
+import re
+
+import numpy as np
+
+import testlib
+from testlib import check, set_entry
+import foamio
+
+END = 1.0
+
+
+def prepare(tutorial, name, fused, edit=None):
+    case = testlib.copy_case(tutorial, name)
+    ctrl = os.path.join(case, "system", "controlDict")
+    set_entry(ctrl, "endTime", END)
+    set_entry(ctrl, "writeInterval", END)
+    if edit:
+        edit(case)
+    with open(os.path.join(case, "constant", "cloudProperties"), "a") as f:
+        f.write("\nfusedParcelPass %s;\n" % ("true" if fused else "false"))
+    if os.path.exists(os.path.join(case, "column.geo")):
+        testlib.run(case, "gmsh", "-3", "column.geo", "-o", "column.msh")
+        testlib.run(case, "gmshToFoam", "column.msh")
+        testlib.run(case, "changeDictionary")
+    else:
+        testlib.run(case, "blockMesh")
+    return case
+
+
+def pass_line(out):
+    m = re.search(r"Parcel pass: (.*)", out)
+    return m.group(1) if m else ""
+
+
+def two_sets(case):
+    """The slug as two sets of one species: 250 parcels of 47746 particles
+    over 0.5-0.75 m and 125 of 95492 over 0.75-1 m (theta 0.2 in both)."""
+    cp = os.path.join(case, "constant", "cloudProperties")
+    with open(cp) as f:
+        text = f.read()
+    start = text.index("injection")
+    text = text[:start] + """injection
+{
+    lower
+    {
+        species     particles;
+        nParcels    250;
+        start       0.5;
+        end         0.75;
+        nParticle   47746;
+    }
+    upper
+    {
+        species     particles;
+        nParcels    125;
+        start       0.75;
+        end         1.0;
+        nParticle   95492;
+    }
+}
+"""
+    with open(cp, "w") as f:
+        f.write(text)
+
+
+def compare(tutorial, label, edit=None, expect="fused"):
+    cases = {}
+    for fused in (False, True):
+        case = prepare(tutorial, "%s_%s" % (label, "fused" if fused else "two"),
+                       fused, edit)
+        rc, out = testlib.run(case, "mppicDenseFoam")
+        cases[fused] = case
+        line = pass_line(out)
+        want = expect if fused else "two passes (sums, then move): " \
+            "fusedParcelPass false"
+        check("fusedPass.%s.%s.log" % (label, "fused" if fused else "two"),
+              line.startswith(want), "(%s)" % line)
+    a, b = cases[False], cases[True]
+    worst = 0.0
+    for field in ("alpha.particles", "alphaRho.air"):
+        fa = foamio.read_field(os.path.join(a, foamio.time_dir(a, END), field))
+        fb = foamio.read_field(os.path.join(b, foamio.time_dir(b, END), field))
+        scale = max(np.max(np.abs(fa)), 1e-300)
+        worst = max(worst, float(np.max(np.abs(fa - fb)))/scale)
+    pa, pb = foamio.parcels(a, END), foamio.parcels(b, END)
+    same_parcels = (len(pa["axialPosition"]) == len(pb["axialPosition"])
+                    and np.array_equal(np.sort(pa["nParticle"]),
+                                       np.sort(pb["nParticle"])))
+    dx = float(np.max(np.abs(np.sort(pa["axialPosition"]) - np.sort(pb["axialPosition"])))) \
+        if same_parcels else np.inf
+    check("fusedPass.%s.fields" % label, worst < 1e-9,
+          "(max relative difference of theta and eps rho_G %.2e)" % worst)
+    check("fusedPass.%s.parcels" % label, same_parcels and dx < 1e-9,
+          "(max position difference %.2e m)" % dx)
+
+
+def reason(sizes, expect):
+    """The tertiary mixture runs a few steps; its log says why two passes."""
+    case = testlib.copy_case("tertiarySettling", "tertiary_" + sizes)
+    set_entry(os.path.join(case, "constant", "cloudProperties"), "sizes",
+              sizes)
+    set_entry(os.path.join(case, "system", "controlDict"), "endTime", 0.05)
+    testlib.run(case, "blockMesh")
+    rc, out = testlib.run(case, "mppicDenseFoam")
+    line = pass_line(out)
+    check("fusedPass.tertiary.%s.log" % sizes, expect in line, "(%s)" % line)
+
+
+def main():
+    compare("granularSedimentation", "granular")
+    compare("binarySeparation", "binary")
+    compare("granularSedimentationGmsh", "gmsh")
+    compare("granularSedimentation", "twoSets", edit=two_sets,
+            expect="fused (one pass a step; drag per species and cell, "
+                   "nParticle per parcel")
+    reason("monodisperse", "two passes (sums, then move): the drag depends"
+           " on the slip velocity")
+    reason("distributed", "two passes (sums, then move): the drag depends"
+           " on the slip velocity")
+    testlib.finish()
+
+
+if __name__ == "__main__":
+    main()
