@@ -3,14 +3,17 @@
 
 - parcel work in ns per parcel-step and peak memory per parcel, for the
   granular sedimentation column (50 cells, theta 0.2 over the top half)
-  scaled to 1e4 .. 1e7 parcels, on 1 and 2 MPI ranks;
+  scaled to 1e4 .. 1e7 parcels, on 1 and 2 MPI ranks; on 1 rank the fused
+  parcel pass (the default) against the two-pass scheme (fusedParcelPass
+  false) in the same run, as their ratio;
 - the grid solve in us per step and ns per cell for 1e2 .. 1e6 cells.
 
 The solver times its stages itself (printed at the end of the log: the
 parcel sums and move, and the grid solve); wall time and peak resident
 memory come from /usr/bin/time. Runs are short (tens of steps) and start
 from the dictionaries; the initial write is excluded from the per-step
-figures. Usage:
+figures; besides the mean over the steps, the fastest step is reported
+(the figure least disturbed by other load on a shared machine). Usage:
     validation/benchmark.py [--quick] [--ranks 1,2]
 Writes validation/results/benchmark.md and .json.
 """
@@ -51,6 +54,10 @@ def parse_timing(out):
             float(g.group(1)), float(g.group(2)))
 
 
+def fastest_step(out):
+    return float(re.search(r"fastest step ([\d.e+-]+) ns", out).group(1))
+
+
 def balanced_decomposition(case, ncells, ranks):
     """Manual decomposition giving each rank an equal share of the slug
     (0.5-1 m); the empty lower half goes to rank 0."""
@@ -66,8 +73,10 @@ def balanced_decomposition(case, ncells, ranks):
                 'coeffs { dataFile "cellDecomposition"; }\n' % ranks)
 
 
-def setup(name, ncells, nparcels, steps, dt=1e-3):
+def setup(name, ncells, nparcels, steps, dt=1e-3, fused=True):
     case = caselib.copy_case("granularSedimentation", name)
+    with open(os.path.join(case, "constant", "cloudProperties"), "a") as f:
+        f.write("\nfusedParcelPass %s;\n" % ("true" if fused else "false"))
     caselib.set_entry(os.path.join(case, "system", "blockMeshDict"),
                       "nCells", ncells)
     cp = os.path.join(case, "constant", "cloudProperties")
@@ -94,9 +103,14 @@ def main():
     sizes = [10**4, 10**5, 10**6] + ([] if quick else [10**7])
     rows = []
     for n in sizes:
-        steps = max(10, min(200, int(3e7/n)))
-        for r in ranks:
-            case = setup("bench_%d_%d" % (n, r), 50, n, steps)
+        # at least 21 steps: the scheduled sort check (every 20) is timed
+        steps = max(25, min(200, int(3e7/n)))
+        runs = [(1, False), (1, True)] + [(r, True) for r in ranks if r > 1]
+        for r, fused in runs:
+            if r not in ranks:
+                continue
+            case = setup("bench_%d_%d_%s" % (n, r, "fused" if fused else "two"),
+                         50, n, steps, fused=fused)
             if r == 1:
                 out, rss, wall = timed(case, ["mppicDenseFoam"], "log.run")
             else:
@@ -110,7 +124,9 @@ def main():
                            "mppicDenseFoam", "-parallel"], "log.run")
             ns, sums, move, gridUs, gridNs = parse_timing(out)
             rows.append({"parcels": n, "ranks": r, "steps": steps,
-                         "nsPerParcelStep": ns, "sums": sums, "move": move,
+                         "pass": "fused" if fused else "two-pass",
+                         "nsPerParcelStep": ns, "fastest": fastest_step(out),
+                         "sums": sums, "move": move,
                          "gridUsPerStep": gridUs, "wall": wall,
                          "peakRSS_MB": rss/2**20,
                          "bytesPerParcel": rss/n*r})
@@ -138,16 +154,32 @@ def main():
              " memory = peak resident set of one rank (for 2 ranks: the"
              " largest rank x 2, divided by the parcels)." % (
                  " --quick" if quick else "", os.cpu_count()), "",
-             "| parcels | ranks | steps | parcel work [ns/parcel-step] | "
-             "sums | move | grid [us/step] | wall [s] | peak RSS [MB] | "
-             "bytes/parcel |", "|---|---|---|---|---|---|---|---|---|---|"]
+             "| parcels | ranks | pass | steps | parcel work [ns/parcel-step] "
+             "| fastest step | sums | move | grid [us/step] | wall [s] | "
+             "peak RSS [MB] | bytes/parcel |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append("| %.0e | %d | %d | %.2f | %.2f | %.2f | %.1f | %.1f | "
-                     "%.0f | %.0f |" % (r["parcels"], r["ranks"], r["steps"],
-                                        r["nsPerParcelStep"], r["sums"],
-                                        r["move"], r["gridUsPerStep"],
-                                        r["wall"], r["peakRSS_MB"],
-                                        r["bytesPerParcel"]))
+        lines.append("| %.0e | %d | %s | %d | %.2f | %.2f | %.2f | %.2f | "
+                     "%.1f | %.1f | %.0f | %.0f |" % (
+                         r["parcels"], r["ranks"], r["pass"], r["steps"],
+                         r["nsPerParcelStep"], r["fastest"], r["sums"],
+                         r["move"], r["gridUsPerStep"], r["wall"],
+                         r["peakRSS_MB"], r["bytesPerParcel"]))
+    lines += ["", "Fused against two-pass, 1 rank, same run (mean over the "
+              "steps; fastest step):", "",
+              "| parcels | two-pass [ns] | fused [ns] | speed-up | "
+              "speed-up, fastest step |", "|---|---|---|---|---|"]
+    for n in sizes:
+        two = [r for r in rows if r["parcels"] == n and r["ranks"] == 1
+               and r["pass"] == "two-pass"]
+        fus = [r for r in rows if r["parcels"] == n and r["ranks"] == 1
+               and r["pass"] == "fused"]
+        if two and fus:
+            a, b = two[0], fus[0]
+            lines.append("| %.0e | %.2f | %.2f | %.2fx | %.2fx |" % (
+                n, a["nsPerParcelStep"], b["nsPerParcelStep"],
+                a["nsPerParcelStep"]/b["nsPerParcelStep"],
+                a["fastest"]/b["fastest"]))
     lines += ["", "| cells | grid solve [us/step] | [ns/cell] |",
               "|---|---|---|"]
     for g in grid:

@@ -377,6 +377,9 @@ private:
             //- Sort key of the parcels: segment, then species
             void sortKeys(labelList& key) const;
 
+            //- True when the parcels are in the order of their keys
+            bool sorted() const;
+
             //- One pass over the parcels: with Move the final update [35]
             //  and [19], theta^{n+1}, then the sums at the next x~;
             //  without, the sums only (first step, after a restart or

@@ -134,6 +134,25 @@ void Foam::mppic1D::mppicColumn::sortKeys(labelList& key) const
 }
 
 
+bool Foam::mppic1D::mppicColumn::sorted() const
+{
+    // Without a key list: the check costs no memory, a sort 4 bytes a
+    // parcel
+    const label nS = species_.size();
+    const scalarField& x = parcels_.x();
+    const labelList& id = parcels_.typeId();
+    label last = 0;
+    bool inOrder = true;
+    forAll(x, p)
+    {
+        const label key = column_.segment(x[p])*nS + id[p];
+        inOrder = inOrder & (last <= key);
+        last = key;
+    }
+    return inOrder;
+}
+
+
 template<bool Move, bool MultiSpecies, bool PerParcelNumber>
 void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
 {

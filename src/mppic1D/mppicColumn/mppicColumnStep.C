@@ -700,7 +700,7 @@ void Foam::mppic1D::mppicColumn::evolve()
     }
 
     const label timeIndex = column_.mesh().time().timeIndex();
-    if (sortInterval_ > 0 && timeIndex % sortInterval_ == 0)
+    if (sortInterval_ > 0 && timeIndex % sortInterval_ == 0 && !sorted())
     {
         labelList key;
         sortKeys(key);

@@ -31,7 +31,7 @@ void Foam::mppic1D::parcelArrays::setSize(const label n)
 
 void Foam::mppic1D::parcelArrays::sort(labelList& key, const label nKeys)
 {
-    // Already in order (the usual case between sorts): nothing to do
+    // Already in order: nothing to do
     bool sorted = true;
     for (label p = 1; p < key.size(); ++p)
     {
