@@ -59,6 +59,8 @@ CASES = [
     ("negativePRef", GP, "pRef        1e5;", "pRef -1e5;", ["gasProperties", "pRef", "-100000"]),
     ("dragInVacuum", GP, "type        adiabaticPerfectGas;", "type none;", ["cloudProperties", "drag", "ORourke"]),
     ("restitutionAboveOne", CP, "rho             1000;", "rho 1000; restitution 1.5;", ["cloudProperties", "restitution", "1.5"]),
+    ("unknownStressInterpolation", CP, "rho             1000;", "rho 1000; stressInterpolation smooth;", ["cloudProperties", "stressInterpolation", "smooth", "sparse"]),
+    ("fusedParcelPassNotBool", CP, "rho             1000;", "rho 1000; fusedParcelPass often;", ["cloudProperties", "fusedParcelPass", "often"]),
     ("packingOutOfRange", CP, "solidsStress\n{\n    type            none;\n}",
      "solidsStress { type HarrisCrighton; Ps 5; alphaPacked 1.2; }", ["cloudProperties", "alphaPacked", "1.2"]),
     ("zeroPs", CP, "solidsStress\n{\n    type            none;\n}",

@@ -4,7 +4,8 @@ two-pass scheme (sums, then move; fusedParcelPass false), case by case:
 - granular sedimentation (one species, uniform column), binary separation
   (two species), the gmsh graded column (the graded kernel) and a slug of
   one species in two sets with different nParticle (nParticle read per
-  parcel), each run 1 s both ways: theta, gas mass per volume and parcel
+  parcel), and Ps 500 with stressInterpolation sparse (uniform and graded),
+  each run 1 s both ways: theta, gas mass per volume and parcel
   positions agree to round-off amplified over the steps (tolerance 1e-9
   relative; the terms of the face sums are grouped differently, nothing
   else differs);
@@ -78,6 +79,15 @@ def two_sets(case):
         f.write(text)
 
 
+def sparse_stress(case):
+    """Ps 500 with stressInterpolation sparse (the kernel's interpolated
+    stress acceleration)."""
+    cp = os.path.join(case, "constant", "cloudProperties")
+    set_entry(cp, "Ps", 500)
+    with open(cp, "a") as f:
+        f.write("\nstressInterpolation sparse;\n")
+
+
 def compare(tutorial, label, edit=None, expect="fused"):
     cases = {}
     for fused in (False, True):
@@ -125,6 +135,8 @@ def main():
     compare("granularSedimentation", "granular")
     compare("binarySeparation", "binary")
     compare("granularSedimentationGmsh", "gmsh")
+    compare("granularSedimentation", "sparseStress", edit=sparse_stress)
+    compare("granularSedimentationGmsh", "gmshSparseStress", edit=sparse_stress)
     compare("granularSedimentation", "twoSets", edit=two_sets,
             expect="fused (one pass a step; drag per species and cell, "
                    "nParticle per parcel")

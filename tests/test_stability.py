@@ -83,6 +83,14 @@ def select():
     # Empty cells between one-cell layers: static bed sampled by the hats
     # (a bed 1.5 cells thick) and at rest at 30 s
     take("emptyCells")
+    # Ps 500 with stressInterpolation sparse: the static bed (wall theta
+    # within 0.5%, theta 0.35 level within a cell), at rest; the paper's
+    # face force rests at 0.31 on a saw-tooth stress (validation table)
+    take("Ps500_sparse")
+    # 1600 cells, 20 parcels per cell: the slug stays smooth (std theta
+    # below the noise of randomly placed parcels) with sparse and linear
+    take("fine1600_sparse")
+    take("fine1600_linear")
     # Tertiary mixture (problem 10, case A) at dt 0.05: the clear/small
     # interface within 5% of the drift-flux speed (one cell of smearing
     # difference over the 0.17 m it travels in 40 s)

@@ -254,6 +254,7 @@ boundary
              "species": {k: {"radius": r} for k, r in spec["species"].items()},
              "drag": spec["drag"], "solidsStress": spec["stress"],
              "injection": inj}
+    cloud.update(spec.get("cloud", {}))
     write_foam(os.path.join(case, "constant", "cloudProperties"),
                "dictionary", fdict(cloud))
     write_foam(os.path.join(case, "constant", "gasProperties"),
@@ -768,6 +769,20 @@ def davies_clear_small(case, spec):
     return [chk("sClearSmall", s, ref["clear_small"], 0.05, rel=True)]
 
 
+def smooth_slug(case, spec, t=1.0, x0=0.62, x1=0.85, tol=0.045):
+    """The falling slug stays smooth: the standard deviation of theta over
+    0.62-0.85 m (inside the slug, above the forming bed) at 1 s below
+    0.045, the sampling noise of 20 randomly placed parcels per cell at
+    theta 0.2 (0.2/sqrt(20)); the parcels start evenly spaced (no noise).
+    Clustering into every other segment gives 0.1 and more."""
+    import numpy as np
+    x, a = foamio.profile(case, t)
+    m = (x > x0) & (x < x1)
+    sd = float(np.std(a[m]))
+    return [chk("std theta(%g-%g m, %gs)" % (x0, x1, t), sd, tol, tol,
+                ok=bool(sd < tol))]
+
+
 def sediment_checks(early=True, final=True, total_volume=0.1):
     cs = []
     if early:
@@ -848,6 +863,32 @@ def matrix():
                       stress={"type": "HarrisCrighton", "Ps": ps,
                               "alphaPacked": 0.7},
                       checks=sediment_checks(early=False)))
+    # The paper's face force leaves cells either side of an empty segment
+    # uncoupled (a saw-tooth stress holds the Ps 500 bed up); the sparse
+    # interpolation couples them (2000 parcels: 40 per cell in the bed)
+    for ps, n in ((50, 500), (500, 2000)):
+        add(base_spec(name="Ps%g_sparse" % ps, group="coefficients",
+                      what="Ps = %g, stressInterpolation sparse, %d parcels, "
+                      "to 60 s" % (ps, n),
+                      stress={"type": "HarrisCrighton", "Ps": ps,
+                              "alphaPacked": 0.7},
+                      cloud={"stressInterpolation": "sparse"},
+                      injection=[{"species": "particles", "nParcels": n,
+                                  "start": 0.5, "end": 1.0,
+                                  "nParticle": 47746.0*500/n}],
+                      checks=sediment_checks(early=False)))
+    # 1600 cells, 20 parcels per cell in the slug: the face force lets the
+    # parcels gather into every other segment
+    for force in ("face", "sparse", "linear"):
+        add(base_spec(name="fine1600_%s" % force, group="sampling",
+                      what="1600 cells, 16000 parcels, stressInterpolation "
+                      "%s, 1 s" % force, cells=1600, endTime=1,
+                      writeInterval=0.25, dt=1e-3,
+                      cloud={"stressInterpolation": force},
+                      injection=[{"species": "particles", "nParcels": 16000,
+                                  "start": 0.5, "end": 1.0,
+                                  "nParticle": 47746.0*500/16000}],
+                      checks=[smooth_slug]))
     for ap in (0.55, 0.6, 0.74):
         add(base_spec(name="ap%g" % ap, group="coefficients",
                       what="alphaPacked = %g, to 60 s" % ap,

@@ -37,7 +37,7 @@ inline scalar reflected(scalar y, const scalar lo, const scalar hi)
 
 // The loop of moveUniform, for one species or several (without the
 // branch on the species inside the loop, which would stop vectorisation)
-template<bool MultiSpecies>
+template<bool MultiSpecies, bool Interpolate>
 __attribute__((always_inline)) inline void moveUniformLoop
 (
     const label m,
@@ -53,6 +53,8 @@ __attribute__((always_inline)) inline void moveUniformLoop
     const scalar e,
     const scalar* __restrict__ B,
     const scalar* __restrict__ A,
+    const scalar* __restrict__ accLo,
+    const scalar* __restrict__ accHi,
     label* __restrict__ kNew,
     scalar* __restrict__ wNew,
     label* __restrict__ kNext,
@@ -64,6 +66,7 @@ __attribute__((always_inline)) inline void moveUniformLoop
     // (one long loop measured 1.5x slower). The tables are read only and
     // the arrays distinct.
     label c[Foam::mppic1D::fusedParcelKernel::maxChunk];
+    scalar ex[Foam::mppic1D::fusedParcelKernel::maxChunk];
 
     // [35] with the D of x~ [24] and its upwind cell [33]
     #pragma GCC ivdep
@@ -73,13 +76,19 @@ __attribute__((always_inline)) inline void moveUniformLoop
         const scalar st = (reflected(x[j] + v[j]*dt, lo, hi) - xc0)*rdx;
         const label k = columnMesh::uniformSegment(st, N);
         c[j] = 2*(s*(N + 1) + k) + (v[j] > 0 ? 1 : 0);
+        if (Interpolate)
+        {
+            const scalar w = columnMesh::uniformWeight(st, k, N);
+            ex[j] = w < 0.5 ? (0.5 - w)*accLo[k] : (w - 0.5)*accHi[k];
+        }
     }
 
     // [19], reflected as columnMesh::reflect
     #pragma GCC ivdep
     for (label j = 0; j < m; ++j)
     {
-        scalar vp = B[c[j]]*v[j] + A[c[j]];
+        const scalar vs = Interpolate ? v[j] + dt*ex[j] : v[j];
+        scalar vp = B[c[j]]*vs + A[c[j]];
         scalar xp = x[j] + vp*dt;
         const bool below = xp < lo;
         xp = below ? 2*lo - xp : xp;
@@ -140,24 +149,20 @@ void Foam::mppic1D::fusedParcelKernel::moveUniform
     const outputs& out
 ) const
 {
-    if (in.typeId)
-    {
-        moveUniformLoop<true>
-        (
-            m, x + p0, v + p0, in.typeId + p0, N_, lo_, hi_, xc0_, rdx_,
-            in.dt, in.e, in.B, in.A, out.kNew, out.wNew, out.kNext,
-            out.wNext
-        );
-    }
-    else
-    {
-        moveUniformLoop<false>
-        (
-            m, x + p0, v + p0, nullptr, N_, lo_, hi_, xc0_, rdx_,
-            in.dt, in.e, in.B, in.A, out.kNew, out.wNew, out.kNext,
-            out.wNext
-        );
-    }
+    #define callMoveUniformLoop(Multi, Interp)                               \
+        moveUniformLoop<Multi, Interp>                                       \
+        (                                                                    \
+            m, x + p0, v + p0, Multi ? in.typeId + p0 : nullptr, N_, lo_,    \
+            hi_, xc0_, rdx_, in.dt, in.e, in.B, in.A, in.accLo, in.accHi,    \
+            out.kNew, out.wNew, out.kNext, out.wNext                         \
+        )
+
+    if (in.typeId && in.accLo) callMoveUniformLoop(true, true);
+    else if (in.typeId) callMoveUniformLoop(true, false);
+    else if (in.accLo) callMoveUniformLoop(false, true);
+    else callMoveUniformLoop(false, false);
+
+    #undef callMoveUniformLoop
 }
 
 
@@ -182,6 +187,11 @@ void Foam::mppic1D::fusedParcelKernel::moveGraded
         const scalar xt = column_.reflected(xp + vp*in.dt);
         const label k = column_.segment(xt);
         const label c = 2*(s*(N + 1) + k) + (vp > 0 ? 1 : 0);
+        if (in.accLo)
+        {
+            const scalar w = column_.upperWeight(k, xt);
+            vp += in.dt*(w < 0.5 ? (0.5 - w)*in.accLo[k] : (w - 0.5)*in.accHi[k]);
+        }
         vp = in.B[c]*vp + in.A[c];
 
         xp = xp + vp*in.dt;

@@ -74,6 +74,11 @@ public:
 
         //- Species of each parcel (null: one species)
         const label* typeId;
+
+        //- Per segment, the stress acceleration's change towards the lower
+        //  and upper segment (mppicColumn::accLo_, accHi_); null: none
+        const scalar* accLo;
+        const scalar* accHi;
     };
 
     //- Per-parcel results of a chunk

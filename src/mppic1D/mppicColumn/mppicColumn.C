@@ -206,6 +206,35 @@ void Foam::mppic1D::mppicColumn::updateTheta()
 }
 
 
+// * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::mppic1D::mppicColumn::stressForce>
+Foam::mppic1D::mppicColumn::stressForceNames_
+({
+    { stressForce::face, "face" },
+    { stressForce::sparse, "sparse" },
+    { stressForce::linear, "linear" },
+});
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::mppic1D::mppicColumn::stressForce
+Foam::mppic1D::mppicColumn::readStressForce(const dictionary& dict)
+{
+    const word name =
+        dict.getOrDefault<word>("stressInterpolation", "face");
+    if (!stressForceNames_.found(name))
+    {
+        FatalIOErrorInFunction(dict)
+            << "stressInterpolation " << name << " in " << dict.name()
+            << " is not one of " << stressForceNames_.sortedToc() << nl
+            << exit(FatalIOError);
+    }
+    return stressForceNames_.get(name);
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
@@ -235,6 +264,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
     (
         cloudDict_.getOrDefault<Switch>("fusedParcelPass", true)
     ),
+    stressForce_(readStressForce(cloudDict_)),
     gx_(0),
     species_(particleSpecies::readAll(cloudDict_)),
     gas_(gasStateModel::New(gasDict_.subDict("equationOfState"))),

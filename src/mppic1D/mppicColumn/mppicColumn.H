@@ -49,6 +49,10 @@ Usage
                        about theta~ per step (0: the paper's [26]) | no | 0
         packingTolerance | the run stops when theta exceeds
                        alphaPacked (1 + packingTolerance) | no | 0.02
+        stressInterpolation | solids-stress force on a parcel: face (the
+                       paper: the gradient across its own segment's face),
+                       sparse (blends in the next segment's where that is
+                       sparser) or linear (always blends) | no | face
         fusedParcelPass | one pass over the parcels per step where the
                        drag depends on the species and cell only and
                        each species has one radius (speed only) | no | true
@@ -106,6 +110,7 @@ SourceFiles
 #include "blockTridiagonal2.H"
 #include "fusedParcelKernel.H"
 #include "IOdictionary.H"
+#include "Enum.H"
 #include "volFields.H"
 #include "surfaceFields.H"
 
@@ -162,6 +167,11 @@ private:
 
         //- fusedParcelPass as asked for in cloudProperties
         const bool fusedRequested_;
+
+        //- How the solids-stress force reaches the parcels
+        enum class stressForce { face, sparse, linear };
+        static const Enum<stressForce> stressForceNames_;
+        const stressForce stressForce_;
 
         //- Gravity along the column axis (signed, negative down) [m/s2]
         scalar gx_;
@@ -242,6 +252,13 @@ private:
             //- Per segment: u~_G and the non-drag acceleration of [35]
             scalarField uT_, acc_;
 
+            //- Per segment, with stressInterpolation sparse or linear: the
+            //  change of the stress acceleration towards the lower and the
+            //  upper neighbouring segment; a parcel at weight w < 1/2 adds
+            //  (1/2 - w) accLo_, at w > 1/2 (w - 1/2) accHi_ (empty with
+            //  face)
+            scalarField accLo_, accHi_;
+
             //- Time step of the last step
             scalar dt_;
 
@@ -304,6 +321,9 @@ private:
         //- Dictionary read with its file named in errors
         static IOobject constantDict(const fvMesh& mesh, const word& name);
 
+        //- stressInterpolation of dict (FatalIOError on an unknown name)
+        static stressForce readStressForce(const dictionary& dict);
+
         //- Check that the models fit together
         void checkModels() const;
 
@@ -359,6 +379,9 @@ private:
 
             //- Assemble the grid system, solve, back-substitute
             void solveGrid(const scalar dt);
+
+            //- accLo_ and accHi_ from the stress of the solve
+            void interpolateStress();
 
             //- Final parcel update and theta^{n+1}
             void moveParcels(const scalar dt);

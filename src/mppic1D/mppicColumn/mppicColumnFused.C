@@ -195,11 +195,15 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
         padTheta_ = 0;
     }
 
+    const bool interp =
+        Move && stress_->active() && stressForce_ != stressForce::face;
     const fusedParcelKernel kernel(column_);
     const fusedParcelKernel::inputs in
     {
         dt, restitution_, dragBv_.cdata(), dragA_.cdata(),
-        MultiSpecies ? id : nullptr
+        MultiSpecies ? id : nullptr,
+        interp ? accLo_.cdata() : nullptr,
+        interp ? accHi_.cdata() : nullptr
     };
     label kNew[chunkSize], kNext[chunkSize];
     scalar wNew[chunkSize], wNext[chunkSize], vol[chunkSize];

@@ -484,6 +484,11 @@ void Foam::mppic1D::mppicColumn::solveGrid(const scalar dt)
         acc_[wallSeg[side]] = gx_ - (gradP + gradTau)/rhoS_;
     }
 
+    if (stress && stressForce_ != stressForce::face)
+    {
+        interpolateStress();
+    }
+
     // Gas continuity [14] in flux form with the back-substituted fluxes:
     // equal to the solve's a^{n+1} up to its residual, and conserving the
     // gas mass to round-off whatever that residual
@@ -498,8 +503,55 @@ void Foam::mppic1D::mppicColumn::solveGrid(const scalar dt)
 }
 
 
+void Foam::mppic1D::mppicColumn::interpolateStress()
+{
+    // The paper's force on a parcel in segment k is the stress gradient
+    // across face k alone. Where segments alternate full and empty the
+    // cells either side of an empty one are not coupled, and a bed can
+    // come to rest held up by a saw-tooth stress (Ps 500: wall theta 0.31
+    // for 0.44), or a fine grid cluster into every other segment. Here
+    // the stress acceleration is also interpolated between the segments'
+    // midpoints, towards an empty neighbour taking that segment's gradient
+    // over the mean theta of its two cells; with sparse only towards a
+    // sparser neighbour, by 1 - theta_f(neighbour)/theta_f(own), so that
+    // evenly filled segments (a bed) keep the paper's force
+    const label N = column_.nCells();
+    const scalarField& h = column_.h();
+    scalarField accT(N + 1, Zero);
+    for (label k = 1; k < N; ++k)
+    {
+        const scalar th =
+            thetaF_[k] > 0 ? thetaF_[k] : 0.5*(theta_[k - 1] + theta_[k]);
+        if (th > 0)
+        {
+            accT[k] = -(tauTilde_[k] - tauTilde_[k - 1])/(h[k]*th*rhoS_);
+        }
+    }
+    accT[0] = accT[1];
+    accT[N] = accT[N - 1];
+
+    accLo_.setSize(N + 1);
+    accHi_.setSize(N + 1);
+    accLo_ = 0;
+    accHi_ = 0;
+    const bool linear = stressForce_ == stressForce::linear;
+    for (label k = 1; k < N; ++k)
+    {
+        if (!(thetaF_[k] > 0)) continue;
+        const scalar fLo =
+            linear ? 1 : max(scalar(0), 1 - thetaF_[k - 1]/thetaF_[k]);
+        const scalar fHi =
+            linear ? 1 : max(scalar(0), 1 - thetaF_[k + 1]/thetaF_[k]);
+        accLo_[k] = fLo*(accT[k - 1] - accT[k]);
+        accHi_[k] = fHi*(accT[k + 1] - accT[k]);
+    }
+}
+
+
 void Foam::mppic1D::mppicColumn::moveParcels(const scalar dt)
 {
+    const bool interp =
+        stress_->active() && stressForce_ != stressForce::face;
     const label n = parcels_.size();
     scalarField& x = parcels_.x();
     scalarField& v = parcels_.v();
@@ -526,6 +578,17 @@ void Foam::mppic1D::mppicColumn::moveParcels(const scalar dt)
             const label p = p0 + j;
             const label k = seg[j];
 
+            // The stress acceleration interpolated within the segment
+            // (stressInterpolation sparse or linear)
+            scalar ak = acc_[k];
+            if (interp)
+            {
+                ak +=
+                    w[j] < 0.5
+                  ? (0.5 - w[j])*accLo_[k]
+                  : (w[j] - 0.5)*accHi_[k];
+            }
+
             // [35], coded with 1/(1 + dt D) and dt D/(1 + dt D) so that
             // D = 1e20 stays finite
             scalar vn;
@@ -533,11 +596,11 @@ void Foam::mppic1D::mppicColumn::moveParcels(const scalar dt)
             {
                 const scalar dtD = dt*D[j];
                 const scalar b = 1/(1 + dtD);
-                vn = b*(v[p] + dt*acc_[k]) + dtD*b*uT_[k];
+                vn = b*(v[p] + dt*ak) + dtD*b*uT_[k];
             }
             else
             {
-                vn = v[p] + dt*acc_[k];
+                vn = v[p] + dt*ak;
             }
 
             // [19] from x^n, reflected at the walls
