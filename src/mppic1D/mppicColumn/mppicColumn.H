@@ -508,6 +508,14 @@ public:
             //- Write the parcels of the current time
             void writeParcels() const;
 
+            //- Empty segments between occupied ones across which the
+            //  stress jumps (the face force's uncoupled cells)
+            label stressGaps() const;
+
+            //- Warn at a write when there are stress gaps and the face
+            //  force is in use
+            void warnStressGaps() const;
+
             //- True when started from a written time's parcels
             bool restarted() const { return restarted_; }
 

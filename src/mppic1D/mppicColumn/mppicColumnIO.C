@@ -238,6 +238,51 @@ void Foam::mppic1D::mppicColumn::write()
         }
     }
     writeParcels();
+    warnStressGaps();
+}
+
+
+Foam::label Foam::mppic1D::mppicColumn::stressGaps() const
+{
+    // An empty segment between two occupied ones across which the stress
+    // jumps by more than a tenth of the weight a segment of its cells'
+    // mean theta would put on it: with the face force nothing couples the
+    // two cells, and the jump holds parcels up that the physics would not
+    const label N = column_.nCells();
+    if (!stress_->active() || thetaF_.size() != N + 1) return 0;
+    const scalarField& h = column_.h();
+    label gaps = 0;
+    for (label k = 2; k < N - 1; ++k)
+    {
+        if (thetaF_[k] > 0 || !(thetaF_[k - 1] > 0) || !(thetaF_[k + 1] > 0))
+        {
+            continue;
+        }
+        const scalar weight =
+            rhoS_*mag(gx_)*0.5*(theta_[k - 1] + theta_[k])*h[k];
+        if (mag(tauTilde_[k] - tauTilde_[k - 1]) > 0.1*weight) ++gaps;
+    }
+    return gaps;
+}
+
+
+void Foam::mppic1D::mppicColumn::warnStressGaps() const
+{
+    // One to a few gaps are the single parcels that levitate above a bed
+    // top (DESIGN.md's known artefact); a saw-tooth has many
+    if (stressForce_ != stressForce::face) return;
+    const label gaps = stressGaps();
+    if (gaps >= 5)
+    {
+        WarningInFunction
+            << "At time " << column_.mesh().time().timeName() << ", " << gaps
+            << " empty segment(s) between occupied ones carry a solids-stress"
+            << " jump: the paper's face force (stressInterpolation face in "
+            << cloudDict_.objectPath() << ") leaves the cells either side"
+            << " uncoupled, and the particles may rest on a saw-tooth stress"
+            << " or cluster into every other segment." << nl
+            << "    Set stressInterpolation sparse (or linear) there" << endl;
+    }
 }
 
 
