@@ -152,7 +152,9 @@ def main():
              "(%d cores). Parcel work = the solver's own timing of the parcel"
              " sums and the parcel move per parcel-step (the slowest rank);"
              " memory = peak resident set of one rank (for 2 ranks: the"
-             " largest rank x 2, divided by the parcels)." % (
+             " largest rank x 2, divided by the parcels). Fastest step:"
+             " rank 0's fastest step per its own parcels (with 2 ranks it"
+             " includes the waiting at the per-step reductions)." % (
                  " --quick" if quick else "", os.cpu_count()), "",
              "| parcels | ranks | pass | steps | parcel work [ns/parcel-step] "
              "| fastest step | sums | move | grid [us/step] | wall [s] | "
