@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "fusedParcelKernel.H"
+#include <cstring>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -58,7 +59,8 @@ __attribute__((always_inline)) inline void moveUniformLoop
     label* __restrict__ kNew,
     scalar* __restrict__ wNew,
     label* __restrict__ kNext,
-    scalar* __restrict__ wNext
+    scalar* __restrict__ wNext,
+    scalar* __restrict__ vMax
 )
 {
     // Four short loops rather than one long one: each iteration's chain
@@ -110,6 +112,25 @@ __attribute__((always_inline)) inline void moveUniformLoop
         kNew[j] = kn;
         wNew[j] = columnMesh::uniformWeight(sn, kn, N);
     }
+    // Largest speed in eight lanes (GCC vector type: no reduction order)
+    typedef scalar lanes __attribute__((vector_size(8*sizeof(scalar))));
+    lanes vm;
+    std::memcpy(&vm, vMax, sizeof(lanes));
+    label j8 = 0;
+    for (; j8 + 8 <= m; j8 += 8)
+    {
+        lanes vl;
+        std::memcpy(&vl, v + j8, sizeof(lanes));
+        const lanes av = vl < 0 ? -vl : vl;
+        vm = av > vm ? av : vm;
+    }
+    for (; j8 < m; ++j8)
+    {
+        const scalar av = v[j8] < 0 ? -v[j8] : v[j8];
+        vm[0] = av > vm[0] ? av : vm[0];
+    }
+    std::memcpy(vMax, &vm, sizeof(lanes));
+
     #pragma GCC ivdep
     for (label j = 0; j < m; ++j)
     {
@@ -154,7 +175,7 @@ void Foam::mppic1D::fusedParcelKernel::moveUniform
         (                                                                    \
             m, x + p0, v + p0, Multi ? in.typeId + p0 : nullptr, N_, lo_,    \
             hi_, xc0_, rdx_, in.dt, in.e, in.B, in.A, in.accLo, in.accHi,    \
-            out.kNew, out.wNew, out.kNext, out.wNext                         \
+            out.kNew, out.wNew, out.kNext, out.wNext, out.vMax               \
         )
 
     if (in.typeId && in.accLo) callMoveUniformLoop(true, true);
@@ -198,6 +219,7 @@ void Foam::mppic1D::fusedParcelKernel::moveGraded
         column_.reflect(xp, vp, in.e);
         x[p] = xp;
         v[p] = vp;
+        out.vMax[0] = max(out.vMax[0], mag(vp));
 
         const label kn = column_.segment(xp);
         out.kNew[j] = kn;

@@ -91,6 +91,9 @@ public:
         //- Segment and upper hat weight of the next step's x~
         label* kNext;
         scalar* wNext;
+
+        //- Largest |v^{n+1}| so far, in eight lanes (updated)
+        scalar* vMax;
     };
 
 

@@ -207,7 +207,8 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
     };
     label kNew[chunkSize], kNext[chunkSize];
     scalar wNew[chunkSize], wNext[chunkSize], vol[chunkSize];
-    const fusedParcelKernel::outputs out{kNew, wNew, kNext, wNext};
+    scalar vMax[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    const fusedParcelKernel::outputs out{kNew, wNew, kNext, wNext, vMax};
     if (!MultiSpecies && !PerParcelNumber)
     {
         std::fill(vol, vol + chunkSize, volS[0]);
@@ -218,7 +219,6 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
     thetaRunSum thetaNew(padTheta_);
     thetaRunSum thetaNext(nextPadTheta_);
     faceRunSum faceNext(nextSums_, nS);
-    scalar vMax[8] = {0, 0, 0, 0, 0, 0, 0, 0};
 
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
@@ -247,10 +247,6 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
 
         if (Move)
         {
-            for (label j = 0; j < m; ++j)
-            {
-                vMax[j & 7] = max(vMax[j & 7], mag(v[p0 + j]));
-            }
             thetaNew.add(m, kNew, wNew, vol);
         }
         thetaNext.add(m, kNext, wNext, vol);
