@@ -877,6 +877,12 @@ def matrix():
                                   "start": 0.5, "end": 1.0,
                                   "nParticle": 47746.0*500/n}],
                       checks=sediment_checks(early=False)))
+    # ... and what the blend costs where the face force is right: problem 8
+    for force in ("sparse", "linear"):
+        add(base_spec(name="sed_long_%s" % force, group="coefficients",
+                      what="problem 8, stressInterpolation %s, 60 s" % force,
+                      cloud={"stressInterpolation": force},
+                      checks=sediment_checks(early=True)))
     # 1600 cells, 20 parcels per cell in the slug: the face force lets the
     # parcels gather into every other segment
     for force in ("face", "sparse", "linear"):

@@ -51,8 +51,9 @@ Usage
                        alphaPacked (1 + packingTolerance) | no | 0.02
         stressInterpolation | solids-stress force on a parcel: face (the
                        paper: the gradient across its own segment's face),
-                       sparse (blends in the next segment's where that is
-                       sparser) or linear (always blends) | no | face
+                       sparse (blends in the next segment's where that
+                       holds less than half as many particles) or linear
+                       (always blends) | no | face
         fusedParcelPass | one pass over the parcels per step where the
                        drag depends on the species and cell only and
                        each species has one radius (speed only) | no | true

@@ -513,8 +513,12 @@ void Foam::mppic1D::mppicColumn::interpolateStress()
     // the stress acceleration is also interpolated between the segments'
     // midpoints, towards an empty neighbour taking that segment's gradient
     // over the mean theta of its two cells; with sparse only towards a
-    // sparser neighbour, by 1 - theta_f(neighbour)/theta_f(own), so that
-    // evenly filled segments (a bed) keep the paper's force
+    // neighbour holding less than half the own segment's particles, by
+    // 1 - 2 theta_f(neighbour)/theta_f(own), so that evenly filled
+    // segments (a bed) keep the paper's force. The blend is explicit (the
+    // grid solve does not foresee it): at a stiff bed top it keeps some
+    // parcels moving (problem 8: 27 of 500 at up to 2 mm/s at 60 s, where
+    // the face force rests; 419 with 1 - theta_f ratio)
     const label N = column_.nCells();
     const scalarField& h = column_.h();
     scalarField accT(N + 1, Zero);
@@ -539,9 +543,9 @@ void Foam::mppic1D::mppicColumn::interpolateStress()
     {
         if (!(thetaF_[k] > 0)) continue;
         const scalar fLo =
-            linear ? 1 : max(scalar(0), 1 - thetaF_[k - 1]/thetaF_[k]);
+            linear ? 1 : max(scalar(0), 1 - 2*thetaF_[k - 1]/thetaF_[k]);
         const scalar fHi =
-            linear ? 1 : max(scalar(0), 1 - thetaF_[k + 1]/thetaF_[k]);
+            linear ? 1 : max(scalar(0), 1 - 2*thetaF_[k + 1]/thetaF_[k]);
         accLo_[k] = fLo*(accT[k - 1] - accT[k]);
         accHi_[k] = fHi*(accT[k + 1] - accT[k]);
     }
