@@ -63,7 +63,7 @@ __attribute__((always_inline)) inline void moveUniformLoop
     scalar* __restrict__ vMax
 )
 {
-    // Four short loops rather than one long one: each iteration's chain
+    // Short loops rather than one long one: each iteration's chain
     // of dependent operations is short, so the processor overlaps many
     // (one long loop measured 1.5x slower). The tables are read only and
     // the arrays distinct.
@@ -85,12 +85,24 @@ __attribute__((always_inline)) inline void moveUniformLoop
         }
     }
 
-    // [19], reflected as columnMesh::reflect
+    // [19], reflected as columnMesh::reflect. The parcels are sorted: when
+    // the chunk's x~ share one segment (and species) the two table entries
+    // are selected by the sign of v instead of gathered
+    label differ = 0;
+    for (label j = 0; j < m; ++j)
+    {
+        differ |= (c[j] >> 1) ^ (c[0] >> 1);
+    }
+    const label c0 = 2*(c[0] >> 1);
+    const scalar Bd = B[c0], Bu = B[c0 + 1], Ad = A[c0], Au = A[c0 + 1];
     #pragma GCC ivdep
     for (label j = 0; j < m; ++j)
     {
         const scalar vs = Interpolate ? v[j] + dt*ex[j] : v[j];
-        scalar vp = B[c[j]]*vs + A[c[j]];
+        const bool up = c[j] & 1;
+        const scalar Bj = differ ? B[c[j]] : (up ? Bu : Bd);
+        const scalar Aj = differ ? A[c[j]] : (up ? Au : Ad);
+        scalar vp = Bj*vs + Aj;
         scalar xp = x[j] + vp*dt;
         const bool below = xp < lo;
         xp = below ? 2*lo - xp : xp;

@@ -56,22 +56,21 @@ void Foam::mppic1D::faceRunSum::add
 )
 {
     const label nS = nS_;
+    // One segment and species? (integer or-reductions: vectorised)
     const label key0 = k[0]*nS + (s ? s[0] : 0);
-    bool one = true;
+    label differ = 0;
+    for (label j = 0; j < m; ++j)
+    {
+        differ |= k[j] ^ k[0];
+    }
     if (s)
     {
         for (label j = 0; j < m; ++j)
         {
-            one = one & (k[j]*nS + s[j] == key0);
+            differ |= s[j] ^ s[0];
         }
     }
-    else
-    {
-        for (label j = 0; j < m; ++j)
-        {
-            one = one & (k[j] == k[0]);
-        }
-    }
+    const bool one = differ == 0;
 
     if (!one)
     {

@@ -51,12 +51,14 @@ void Foam::mppic1D::thetaRunSum::add
     const scalar* __restrict__ vol
 )
 {
+    // One segment? (an integer or-reduction: vectorised)
     const label k0 = k[0];
-    bool one = true;
+    label differ = 0;
     for (label j = 0; j < m; ++j)
     {
-        one = one & (k[j] == k0);
+        differ |= k[j] ^ k0;
     }
+    const bool one = differ == 0;
 
     if (!one)
     {
