@@ -36,6 +36,30 @@ inline scalar reflected(scalar y, const scalar lo, const scalar hi)
 }
 
 
+// [19] with the new velocity vp, reflected as columnMesh::reflect
+inline void moveReflect
+(
+    scalar vp,
+    const scalar dt,
+    const scalar e,
+    const scalar lo,
+    const scalar hi,
+    scalar& x,
+    scalar& v
+)
+{
+    scalar xp = x + vp*dt;
+    const bool below = xp < lo;
+    xp = below ? 2*lo - xp : xp;
+    vp = below ? -e*vp : vp;
+    const bool above = xp > hi;
+    xp = above ? 2*hi - xp : xp;
+    vp = above ? -e*vp : vp;
+    x = xp < lo ? lo : xp;
+    v = vp;
+}
+
+
 // The loop of moveUniform, for one species or several (without the
 // branch on the species inside the loop, which would stop vectorisation)
 template<bool MultiSpecies, bool Interpolate>
@@ -95,24 +119,27 @@ __attribute__((always_inline)) inline void moveUniformLoop
     }
     const label c0 = 2*(c[0] >> 1);
     const scalar Bd = B[c0], Bu = B[c0 + 1], Ad = A[c0], Au = A[c0 + 1];
-    #pragma GCC ivdep
-    for (label j = 0; j < m; ++j)
+    if (differ)
     {
-        const scalar vs = Interpolate ? v[j] + dt*ex[j] : v[j];
-        const bool up = c[j] & 1;
-        const scalar Bj = differ ? B[c[j]] : (up ? Bu : Bd);
-        const scalar Aj = differ ? A[c[j]] : (up ? Au : Ad);
-        scalar vp = Bj*vs + Aj;
-        scalar xp = x[j] + vp*dt;
-        const bool below = xp < lo;
-        xp = below ? 2*lo - xp : xp;
-        vp = below ? -e*vp : vp;
-        const bool above = xp > hi;
-        xp = above ? 2*hi - xp : xp;
-        vp = above ? -e*vp : vp;
-        xp = xp < lo ? lo : xp;
-        x[j] = xp;
-        v[j] = vp;
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
+        {
+            const scalar vs = Interpolate ? v[j] + dt*ex[j] : v[j];
+            moveReflect(B[c[j]]*vs + A[c[j]], dt, e, lo, hi, x[j], v[j]);
+        }
+    }
+    else
+    {
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
+        {
+            const scalar vs = Interpolate ? v[j] + dt*ex[j] : v[j];
+            const bool up = c[j] & 1;
+            moveReflect
+            (
+                (up ? Bu : Bd)*vs + (up ? Au : Ad), dt, e, lo, hi, x[j], v[j]
+            );
+        }
     }
 
     // Segment and weight of x^{n+1} and of the next x~
