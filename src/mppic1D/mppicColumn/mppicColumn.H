@@ -401,7 +401,8 @@ private:
             //- Sort key of the parcels: segment, then species
             void sortKeys(labelList& key) const;
 
-            //- True when the parcels are in the order of their keys
+            //- True when the parcels are in the order of their keys, but
+            //  for a few (at most one per hundred chunks)
             bool sorted() const;
 
             //- One pass over the parcels: with Move the final update [35]

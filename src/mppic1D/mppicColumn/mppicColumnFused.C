@@ -137,19 +137,20 @@ void Foam::mppic1D::mppicColumn::sortKeys(labelList& key) const
 bool Foam::mppic1D::mppicColumn::sorted() const
 {
     // Without a key list: the check costs no memory, a sort 4 bytes a
-    // parcel
+    // parcel. A parcel out of order costs at most the two chunks it
+    // spoils (their sums take the per-parcel path); below one such parcel
+    // in a hundred chunks the sort would cost more than it saves
     const label nS = species_.size();
     const scalarField& x = parcels_.x();
     const labelList& id = parcels_.typeId();
-    label last = 0;
-    bool inOrder = true;
+    label last = 0, descents = 0;
     forAll(x, p)
     {
         const label key = column_.segment(x[p])*nS + id[p];
-        inOrder = inOrder & (last <= key);
+        descents += key < last;
         last = key;
     }
-    return inOrder;
+    return descents <= x.size()/(100*chunkSize);
 }
 
 
