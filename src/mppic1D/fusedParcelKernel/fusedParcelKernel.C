@@ -80,6 +80,7 @@ __attribute__((always_inline)) inline void moveUniformLoop
     const scalar* __restrict__ A,
     const scalar* __restrict__ accLo,
     const scalar* __restrict__ accHi,
+    const label key,
     label* __restrict__ kNew,
     scalar* __restrict__ wNew,
     label* __restrict__ kNext,
@@ -94,30 +95,40 @@ __attribute__((always_inline)) inline void moveUniformLoop
     label c[Foam::mppic1D::fusedParcelKernel::maxChunk];
     scalar ex[Foam::mppic1D::fusedParcelKernel::maxChunk];
 
-    // [35] with the D of x~ [24] and its upwind cell [33]
-    #pragma GCC ivdep
-    for (label j = 0; j < m; ++j)
+    // [35] with the D of x~ [24] and its upwind cell [33]. Where the last
+    // step found the chunk's x~ in one segment (and species), only the
+    // sign of v selects; otherwise the segments are found and, unless they
+    // coincide, the table entries gathered
+    label differ = 1;
+    label c0 = 2*key;
+    if (key < 0 || Interpolate)
     {
-        const label s = MultiSpecies ? id[j] : 0;
-        const scalar st = (reflected(x[j] + v[j]*dt, lo, hi) - xc0)*rdx;
-        const label k = columnMesh::uniformSegment(st, N);
-        c[j] = 2*(s*(N + 1) + k) + (v[j] > 0 ? 1 : 0);
-        if (Interpolate)
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
         {
-            const scalar w = columnMesh::uniformWeight(st, k, N);
-            ex[j] = w < 0.5 ? (0.5 - w)*accLo[k] : (w - 0.5)*accHi[k];
+            const label s = MultiSpecies ? id[j] : 0;
+            const scalar st = (reflected(x[j] + v[j]*dt, lo, hi) - xc0)*rdx;
+            const label k = columnMesh::uniformSegment(st, N);
+            c[j] = 2*(s*(N + 1) + k) + (v[j] > 0 ? 1 : 0);
+            if (Interpolate)
+            {
+                const scalar w = columnMesh::uniformWeight(st, k, N);
+                ex[j] = w < 0.5 ? (0.5 - w)*accLo[k] : (w - 0.5)*accHi[k];
+            }
         }
+        differ = 0;
+        for (label j = 0; j < m; ++j)
+        {
+            differ |= (c[j] >> 1) ^ (c[0] >> 1);
+        }
+        c0 = 2*(c[0] >> 1);
+    }
+    else
+    {
+        differ = 0;
     }
 
-    // [19], reflected as columnMesh::reflect. The parcels are sorted: when
-    // the chunk's x~ share one segment (and species) the two table entries
-    // are selected by the sign of v instead of gathered
-    label differ = 0;
-    for (label j = 0; j < m; ++j)
-    {
-        differ |= (c[j] >> 1) ^ (c[0] >> 1);
-    }
-    const label c0 = 2*(c[0] >> 1);
+    // [19], reflected as columnMesh::reflect
     const scalar Bd = B[c0], Bu = B[c0 + 1], Ad = A[c0], Au = A[c0 + 1];
     if (differ)
     {
@@ -134,7 +145,7 @@ __attribute__((always_inline)) inline void moveUniformLoop
         for (label j = 0; j < m; ++j)
         {
             const scalar vs = Interpolate ? v[j] + dt*ex[j] : v[j];
-            const bool up = c[j] & 1;
+            const bool up = v[j] > 0;
             moveReflect
             (
                 (up ? Bu : Bd)*vs + (up ? Au : Ad), dt, e, lo, hi, x[j], v[j]
@@ -206,7 +217,7 @@ void Foam::mppic1D::fusedParcelKernel::moveUniform
     scalar* __restrict__ x,
     scalar* __restrict__ v,
     const inputs& in,
-    const outputs& out
+    outputs& out
 ) const
 {
     #define callMoveUniformLoop(Multi, Interp)                               \
@@ -214,7 +225,7 @@ void Foam::mppic1D::fusedParcelKernel::moveUniform
         (                                                                    \
             m, x + p0, v + p0, Multi ? in.typeId + p0 : nullptr, N_, lo_,    \
             hi_, xc0_, rdx_, in.dt, in.e, in.B, in.A, in.accLo, in.accHi,    \
-            out.kNew, out.wNew, out.kNext, out.wNext, out.vMax               \
+            in.key, out.kNew, out.wNew, out.kNext, out.wNext, out.vMax       \
         )
 
     if (in.typeId && in.accLo) callMoveUniformLoop(true, true);
@@ -233,7 +244,7 @@ void Foam::mppic1D::fusedParcelKernel::moveGraded
     scalar* __restrict__ x,
     scalar* __restrict__ v,
     const inputs& in,
-    const outputs& out
+    outputs& out
 ) const
 {
     const label N = N_;
@@ -281,7 +292,7 @@ void Foam::mppic1D::fusedParcelKernel::move
     scalar* x,
     scalar* v,
     const inputs& in,
-    const outputs& out
+    outputs& out
 ) const
 {
     if (column_.uniform())
@@ -292,6 +303,32 @@ void Foam::mppic1D::fusedParcelKernel::move
     {
         moveGraded(p0, m, x, v, in, out);
     }
+    out.nextKey =
+        chunkKey(m, out.kNext, in.typeId ? in.typeId + p0 : nullptr, N_);
+}
+
+
+Foam::label Foam::mppic1D::fusedParcelKernel::chunkKey
+(
+    const label m,
+    const label* kNext,
+    const label* typeId,
+    const label N
+)
+{
+    label differ = 0;
+    for (label j = 0; j < m; ++j)
+    {
+        differ |= kNext[j] ^ kNext[0];
+    }
+    if (typeId)
+    {
+        for (label j = 0; j < m; ++j)
+        {
+            differ |= typeId[j] ^ typeId[0];
+        }
+    }
+    return differ ? -1 : (typeId ? typeId[0] : 0)*(N + 1) + kNext[0];
 }
 
 
@@ -301,8 +338,9 @@ void Foam::mppic1D::fusedParcelKernel::locateNext
     const label m,
     const scalar* x,
     const scalar* v,
+    const label* typeId,
     const scalar dt,
-    const outputs& out
+    outputs& out
 ) const
 {
     for (label j = 0; j < m; ++j)
@@ -313,6 +351,7 @@ void Foam::mppic1D::fusedParcelKernel::locateNext
         out.kNext[j] = k;
         out.wNext[j] = column_.upperWeight(k, xt);
     }
+    out.nextKey = chunkKey(m, out.kNext, typeId ? typeId + p0 : nullptr, N_);
 }
 
 

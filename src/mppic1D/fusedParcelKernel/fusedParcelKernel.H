@@ -79,6 +79,10 @@ public:
         //  and upper segment (mppicColumn::accLo_, accHi_); null: none
         const scalar* accLo;
         const scalar* accHi;
+
+        //- s (N + 1) + k of the chunk's x~ when all its parcels share
+        //  segment k and species s (the last step's nextKey), else -1
+        label key;
     };
 
     //- Per-parcel results of a chunk
@@ -94,6 +98,10 @@ public:
 
         //- Largest |v^{n+1}| so far, in eight lanes (updated)
         scalar* vMax;
+
+        //- s (N + 1) + k of the next x~ when the chunk's parcels all share
+        //  segment k and species s, else -1 (the next step's key)
+        label nextKey;
     };
 
 
@@ -118,7 +126,7 @@ private:
             scalar* __restrict__ x,
             scalar* __restrict__ v,
             const inputs& in,
-            const outputs& out
+            outputs& out
         ) const;
 
         //- Chunk on a graded column
@@ -129,8 +137,17 @@ private:
             scalar* __restrict__ x,
             scalar* __restrict__ v,
             const inputs& in,
-            const outputs& out
+            outputs& out
         ) const;
+
+        //- nextKey of a chunk from kNext and the species
+        static label chunkKey
+        (
+            const label m,
+            const label* kNext,
+            const label* typeId,
+            const label N
+        );
 
 
 public:
@@ -151,7 +168,7 @@ public:
             scalar* x,
             scalar* v,
             const inputs& in,
-            const outputs& out
+            outputs& out
         ) const;
 
         //- Locate the next x~ only (the parcels do not move)
@@ -161,8 +178,9 @@ public:
             const label m,
             const scalar* x,
             const scalar* v,
+            const label* typeId,
             const scalar dt,
-            const outputs& out
+            outputs& out
         ) const;
 };
 

@@ -203,6 +203,7 @@ void Foam::mppic1D::mppicColumn::updateTheta()
 {
     volumeFraction(theta_);
     nextSumsValid_ = false;
+    chunkKeysValid_ = false;
 }
 
 
@@ -367,6 +368,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
 {
     fused_ = false;
     nextSumsValid_ = false;
+    chunkKeysValid_ = false;
     nextSumsDt_ = 0;
     checkModels();
 

@@ -297,6 +297,12 @@ private:
             bool nextSumsValid_;
             scalar nextSumsDt_;
 
+            //- Per chunk of parcels, fusedParcelKernel's key of the next
+            //  x~ (-1: more than one segment), valid while the parcels keep
+            //  their order
+            labelList chunkKeys_;
+            bool chunkKeysValid_;
+
             //- Per species and padded cell: 1/(1 + dt D), D/(1 + dt D) and
             //  dt D/(1 + dt D)
             scalarField dragB_, dragDb_, dragDtDb_;

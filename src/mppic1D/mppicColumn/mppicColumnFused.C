@@ -46,6 +46,7 @@ void Foam::mppic1D::mppicColumn::selectParcelPass()
     fused_ = false;
     perParcelNumber_ = false;
     nextSumsValid_ = false;
+    chunkKeysValid_ = false;
     speciesRadius_.setSize(nS);
     speciesVolume_.setSize(nS);
 
@@ -199,17 +200,21 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
     const bool interp =
         Move && stress_->active() && stressForce_ != stressForce::face;
     const fusedParcelKernel kernel(column_);
-    const fusedParcelKernel::inputs in
+    fusedParcelKernel::inputs in
     {
         dt, restitution_, dragBv_.cdata(), dragA_.cdata(),
         MultiSpecies ? id : nullptr,
         interp ? accLo_.cdata() : nullptr,
-        interp ? accHi_.cdata() : nullptr
+        interp ? accHi_.cdata() : nullptr,
+        -1
     };
+    const label nChunks = (n + chunkSize - 1)/chunkSize;
+    const bool keysKnown = Move && chunkKeysValid_;
+    chunkKeys_.setSize(nChunks);
     label kNew[chunkSize], kNext[chunkSize];
     scalar wNew[chunkSize], wNext[chunkSize], vol[chunkSize];
     scalar vMax[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    const fusedParcelKernel::outputs out{kNew, wNew, kNext, wNext, vMax};
+    fusedParcelKernel::outputs out{kNew, wNew, kNext, wNext, vMax, -1};
     if (!MultiSpecies && !PerParcelNumber)
     {
         std::fill(vol, vol + chunkSize, volS[0]);
@@ -224,14 +229,17 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
         const label m = min(label(chunkSize), n - p0);
+        const label chunk = p0/chunkSize;
         if (Move)
         {
+            in.key = keysKnown ? chunkKeys_[chunk] : -1;
             kernel.move(p0, m, x, v, in, out);
         }
         else
         {
-            kernel.locateNext(p0, m, x, v, dt, out);
+            kernel.locateNext(p0, m, x, v, MultiSpecies ? id : nullptr, dt, out);
         }
+        chunkKeys_[chunk] = out.nextKey;
 
         // Parcel volumes as parcelArrays::volume evaluates them
         if (MultiSpecies || PerParcelNumber)
@@ -256,6 +264,7 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
     thetaNext.finish();
     faceNext.finish();
     nextSumsValid_ = true;
+    chunkKeysValid_ = true;
     nextSumsDt_ = dt;
 
     if (!Move) return;
@@ -270,6 +279,7 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
         // processor are formed again there, in its order
         volumeFraction(theta_);
         nextSumsValid_ = false;
+        chunkKeysValid_ = false;
         return;
     }
     sumOverProcessors(padTheta_);

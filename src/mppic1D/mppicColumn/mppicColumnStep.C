@@ -772,6 +772,7 @@ void Foam::mppic1D::mppicColumn::evolve()
         labelList key;
         sortKeys(key);
         parcels_.sort(key, (N + 1)*species_.size());
+        chunkKeysValid_ = false;
     }
 
     gridStateAtN();
