@@ -23,13 +23,16 @@ Description
     theta^{n+1} [23]) and of the next step's x~ (for its sums [40],
     [A1]-[A6]). The caller sums the chunk's results in parcel order.
 
-    On a uniform column the loop has no branch and no call and two table
-    look-ups a parcel, so it vectorises; on processors that have them it
-    runs in 512-bit vectors (function clones chosen at load time). Its
-    segments and weights equal columnMesh's segment and upperWeight to the
-    last bit (the library is built without floating-point contraction),
-    so that theta summed from them is what a restart recomputes. A graded
-    column uses columnMesh's binary search.
+    On a uniform column the loops have no branch and no call, so they
+    vectorise; on processors that have them they run in 512-bit vectors
+    (function clones chosen at load time). The parcels are kept sorted, so
+    most chunks lie in one segment: there the two table entries of [35]
+    are selected by the sign of v rather than gathered, and a chunk whose
+    next x~ the last step found in one segment (inputs::key) skips
+    locating its x~ again. Its segments and weights equal columnMesh's
+    segment and upperWeight to the last bit (the library is built without
+    floating-point contraction), so that theta summed from them is what a
+    restart recomputes. A graded column uses columnMesh's binary search.
 
 SourceFiles
     fusedParcelKernel.C
