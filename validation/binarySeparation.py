@@ -51,7 +51,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import driftflux  # noqa: E402
 import foamio  # noqa: E402
-from caselib import solver_time, top_crossing  # noqa: E402
+from caselib import set_entry, solver_time, top_crossing  # noqa: E402
 
 SCRATCH = os.path.join(ROOT, "build", "validation", "binarySeparation")
 RESULTS = os.path.join(HERE, "results")
@@ -85,19 +85,6 @@ ZONE_WINDOW = (1.5, 2.5)
 # --------------------------------------------------------------------------
 # Running the case
 # --------------------------------------------------------------------------
-def set_entry(path, key, value):
-    """Replace the first 'key value;' line of a dictionary file."""
-    import re
-    with open(path) as f:
-        text = f.read()
-    new, n = re.subn(r"(?m)^(\s*%s\s+)[^;]*;" % re.escape(key),
-                     lambda m: m.group(1) + str(value) + ";", text, count=1)
-    if not n:
-        raise KeyError("%s not in %s" % (key, path))
-    with open(path, "w") as f:
-        f.write(new)
-
-
 def prepare(dst, end_time=None, write_interval=None, tutorial=TUTORIAL):
     """Fresh copy of the tutorial in dst with the write times changed."""
     shutil.rmtree(dst, ignore_errors=True)

@@ -50,7 +50,6 @@ all tracks against the drift flux) and prints a markdown table.  About 40 s.
 """
 import json
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -63,7 +62,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import driftflux  # noqa: E402
 import foamio  # noqa: E402
-from caselib import solver_time, top_crossing  # noqa: E402
+from caselib import set_entry, solver_time, top_crossing  # noqa: E402
 
 SCRATCH = os.path.join(ROOT, "build", "validation", "tertiarySettling")
 RESULTS = os.path.join(HERE, "results")
@@ -100,18 +99,6 @@ P_STIFF = 1.0e6
 # --------------------------------------------------------------------------
 # Running
 # --------------------------------------------------------------------------
-def set_entry(path, key, value):
-    """Replace the first 'key value;' line of a dictionary file."""
-    with open(path) as f:
-        text = f.read()
-    new, n = re.subn(r"(?m)^(\s*%s\s+)[^;]*;" % re.escape(key),
-                     lambda m: m.group(1) + str(value) + ";", text, count=1)
-    if not n:
-        raise KeyError("%s not in %s" % (key, path))
-    with open(path, "w") as f:
-        f.write(new)
-
-
 def clear_scratch(root=SCRATCH):
     """Remove old runs, all at once (unlinking thousands of small files is
     slow one directory after the other)."""

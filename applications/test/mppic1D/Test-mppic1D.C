@@ -310,7 +310,6 @@ static void testIdentities(const Time& runTime, mppicColumn& model)
 {
     const columnMesh& col = model.column();
     const label N = col.nCells();
-    const scalar dt = runTime.deltaTValue();
     const scalar A = col.area();
     const scalar rhoS = model.rhoS();
 

@@ -390,6 +390,14 @@ private:
             //- accLo_ and accHi_ from the stress of the solve
             void interpolateStress();
 
+            //- True when the stress acceleration is interpolated within
+            //  the segments (a stress model and stressInterpolation sparse
+            //  or linear)
+            bool interpolatesStress() const
+            {
+                return stress_->active() && stressForce_ != stressForce::face;
+            }
+
             //- Final parcel update and theta^{n+1}
             void moveParcels(const scalar dt);
 
@@ -404,7 +412,15 @@ private:
             //  and the parcels
             void selectParcelPass();
 
-            //- Sort key of the parcels: segment, then species
+            //- Sort key of parcel p: segment, then species
+            label sortKey(const label p) const
+            {
+                return
+                    column_.segment(parcels_.x()[p])*species_.size()
+                  + parcels_.typeId()[p];
+            }
+
+            //- Sort keys of all parcels
             void sortKeys(labelList& key) const;
 
             //- True when the parcels are in the order of their keys, but

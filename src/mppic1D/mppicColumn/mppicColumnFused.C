@@ -124,13 +124,10 @@ void Foam::mppic1D::mppicColumn::selectParcelPass()
 
 void Foam::mppic1D::mppicColumn::sortKeys(labelList& key) const
 {
-    const label nS = species_.size();
-    const scalarField& x = parcels_.x();
-    const labelList& id = parcels_.typeId();
-    key.setSize(x.size());
+    key.setSize(parcels_.size());
     forAll(key, p)
     {
-        key[p] = column_.segment(x[p])*nS + id[p];
+        key[p] = sortKey(p);
     }
 }
 
@@ -141,17 +138,15 @@ bool Foam::mppic1D::mppicColumn::sorted() const
     // parcel. A parcel out of order costs at most the two chunks it
     // spoils (their sums take the per-parcel path); below one such parcel
     // in a hundred chunks the sort would cost more than it saves
-    const label nS = species_.size();
-    const scalarField& x = parcels_.x();
-    const labelList& id = parcels_.typeId();
+    const label n = parcels_.size();
     label last = 0, descents = 0;
-    forAll(x, p)
+    for (label p = 0; p < n; ++p)
     {
-        const label key = column_.segment(x[p])*nS + id[p];
+        const label key = sortKey(p);
         descents += key < last;
         last = key;
     }
-    return descents <= x.size()/(100*chunkSize);
+    return descents <= n/(100*chunkSize);
 }
 
 
@@ -197,8 +192,7 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
         padTheta_ = 0;
     }
 
-    const bool interp =
-        Move && stress_->active() && stressForce_ != stressForce::face;
+    const bool interp = Move && interpolatesStress();
     const fusedParcelKernel kernel(column_);
     fusedParcelKernel::inputs in
     {

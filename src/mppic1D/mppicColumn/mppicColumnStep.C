@@ -484,7 +484,7 @@ void Foam::mppic1D::mppicColumn::solveGrid(const scalar dt)
         acc_[wallSeg[side]] = gx_ - (gradP + gradTau)/rhoS_;
     }
 
-    if (stress && stressForce_ != stressForce::face)
+    if (interpolatesStress())
     {
         interpolateStress();
     }
@@ -554,8 +554,7 @@ void Foam::mppic1D::mppicColumn::interpolateStress()
 
 void Foam::mppic1D::mppicColumn::moveParcels(const scalar dt)
 {
-    const bool interp =
-        stress_->active() && stressForce_ != stressForce::face;
+    const bool interp = interpolatesStress();
     const label n = parcels_.size();
     scalarField& x = parcels_.x();
     scalarField& v = parcels_.v();
