@@ -2,11 +2,14 @@
 two-pass scheme (sums, then move; fusedParcelPass false), case by case:
 
 - granular sedimentation (one species, uniform column), binary separation
-  (two species), the gmsh graded column (the graded kernel) and a slug of
+  (two species), the gmsh graded column (the graded kernel), a slug of
   one species in two sets with different nParticle (nParticle read per
-  parcel), and Ps 500 with stressInterpolation sparse (uniform and graded),
-  each run 1 s both ways: theta, gas mass per volume and parcel
-  positions agree to round-off amplified over the steps (tolerance 1e-9
+  parcel), Ps 500 with stressInterpolation sparse (uniform and graded),
+  and granular sedimentation and binary separation with 100 times the
+  parcels (about 2000 a cell: most chunks lie in one segment and take the
+  kernel's one-loop path; the log's share of those is bounded below: a
+  chunk in eight straddles two segments), each run 1 s both ways: theta,
+  gas mass per volume and parcel positions agree to round-off amplified over the steps (tolerance 1e-9
   relative; the terms of the face sums are grouped differently, nothing
   else differs);
 - the log names the pass each case gets, and why two passes: the tertiary
@@ -88,7 +91,27 @@ def sparse_stress(case):
         f.write("\nstressInterpolation sparse;\n")
 
 
-def compare(tutorial, label, edit=None, expect="fused"):
+def dense(case, factor=100):
+    """Every injection with factor times the parcels of 1/factor the
+    particles (the same theta): most chunks then lie in one segment and
+    the kernel's one-loop path moves them."""
+    cp = os.path.join(case, "constant", "cloudProperties")
+    with open(cp) as f:
+        text = f.read()
+    text = re.sub(r"(nParcels\s+)(\d+)",
+                  lambda m: m.group(1) + str(int(m.group(2))*factor), text)
+    text = re.sub(r"(nParticle\s+)([\d.eE+-]+)",
+                  lambda m: m.group(1) + repr(float(m.group(2))/factor), text)
+    with open(cp, "w") as f:
+        f.write(text)
+
+
+def one_loop_share(out):
+    m = re.search(r"fused pass: ([\d.e+-]+)% of", out)
+    return float(m.group(1)) if m else 0.0
+
+
+def compare(tutorial, label, edit=None, expect="fused", one_loop=None):
     cases = {}
     for fused in (False, True):
         case = prepare(tutorial, "%s_%s" % (label, "fused" if fused else "two"),
@@ -100,6 +123,11 @@ def compare(tutorial, label, edit=None, expect="fused"):
             "fusedParcelPass false"
         check("fusedPass.%s.%s.log" % (label, "fused" if fused else "two"),
               line.startswith(want), "(%s)" % line)
+        if fused and one_loop is not None:
+            share = one_loop_share(out)
+            check("fusedPass.%s.oneLoop" % label, share >= one_loop,
+                  "(%.1f%% of chunk moves in one loop, want >= %g%%)"
+                  % (share, one_loop))
     a, b = cases[False], cases[True]
     worst = 0.0
     for field in ("alpha.particles", "alphaRho.air"):
@@ -137,6 +165,9 @@ def main():
     compare("granularSedimentationGmsh", "gmsh")
     compare("granularSedimentation", "sparseStress", edit=sparse_stress)
     compare("granularSedimentationGmsh", "gmshSparseStress", edit=sparse_stress)
+    compare("granularSedimentation", "granularDense", edit=dense,
+            one_loop=75)
+    compare("binarySeparation", "binaryDense", edit=dense, one_loop=50)
     compare("granularSedimentation", "twoSets", edit=two_sets,
             expect="fused (one pass a step; drag per species and cell, "
                    "nParticle per parcel")

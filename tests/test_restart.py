@@ -9,6 +9,8 @@ problem 8, 50 cells, 500 parcels, ascii writePrecision 17).
   file present and ending with OpenFOAM's end divider; the last complete
   ones parse to the right sizes), and a restart from the latest complete
   one ends bitwise equal to the uninterrupted run;
+- with 50000 parcels (the fused kernel's one-loop path), a restart from
+  1 s writes at 2 s files byte-identical to the uninterrupted run's;
 - restart from a half-written latest time: the solver must either stop
   with FOAM FATAL or continue exactly (bitwise equal at 3 s); running on
   from a wrong state without a word is a failure.  Besides whatever the
@@ -320,7 +322,28 @@ def test_half_written(ref3):
         judge("halfWritten." + name, case, ref3, 1.5, 3, what)
 
 
+def test_dense():
+    """50000 parcels (2000 a cell in the bed): the fused kernel's one-loop
+    path sums theta in lanes; a restart recomputes theta from the parcels
+    by thetaRunSum, which must give the same bits."""
+    full = setup("restartDense", 2, 1)
+    cp = os.path.join(full, "constant", "cloudProperties")
+    testlib.set_entry(cp, "nParcels", 50000)
+    testlib.set_entry(cp, "nParticle", 477.46)
+    testlib.run(full, "mppicDenseFoam")
+    case = clone(full, "restartDenseFrom", upto=1)
+    rc, out = testlib.run(case, "mppicDenseFoam", log="log.restart")
+    m = re.search(r"fused pass: ([\d.e+-]+)% of", out)
+    share = float(m.group(1)) if m else 0.0
+    ok, n, diff = same_files(full, case, "2")
+    check("restart.dense", ok and share > 75,
+          "(50000 parcels, restart from 1 s: %d files at 2 s %s; %.1f%% of "
+          "chunk moves in one loop)"
+          % (n, "byte-identical" if ok else "DIFFER: %s" % diff[:3], share))
+
+
 if __name__ == "__main__":
+    test_dense()
     test_every_time()
     ref3 = setup("restartRef3", 3, 0.5)
     testlib.run(ref3, "mppicDenseFoam")

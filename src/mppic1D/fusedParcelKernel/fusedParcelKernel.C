@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "fusedParcelKernel.H"
+#include "scalarLanes.H"
 #include <cstring>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -191,6 +192,142 @@ __attribute__((always_inline)) inline void moveUniformLoop
     }
 }
 
+
+// Segment and weight of x (x^{n+1}, or the next x~ with Next) for
+// parcels that the one-segment guess missed: as moveUniformLoop's last
+// loops, from the stored x and v
+template<bool Next>
+__attribute__((always_inline)) inline void locateUniform
+(
+    const label m,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const label N,
+    const scalar lo,
+    const scalar hi,
+    const scalar xc0,
+    const scalar rdx,
+    const scalar dt,
+    label* __restrict__ k,
+    scalar* __restrict__ w
+)
+{
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        const scalar y = Next ? reflected(x[j] + v[j]*dt, lo, hi) : x[j];
+        const scalar s = (y - xc0)*rdx;
+        k[j] = columnMesh::uniformSegment(s, N);
+        w[j] = columnMesh::uniformWeight(s, k[j], N);
+    }
+}
+
+
+using Foam::mppic1D::scalarLanes;
+
+// The one-segment chunk in one loop of lanes: [35] with the table
+// entries of the chunk's segment selected by the sign of v, [19]
+// reflected, and the lane sums at x^{n+1} and at the next x~ on the guess
+// that they lie in segment k0 too. For that segment the weight of
+// columnMesh::uniformWeight is s - (k0 - 1); the range of s tells whether
+// the guess held. Each operation is one that moveUniformLoop, columnMesh
+// and the run sums perform, so the results are theirs to the last bit
+__attribute__((always_inline)) inline void moveOneSegmentLoop
+(
+    const label m,
+    scalar* __restrict__ x,
+    scalar* __restrict__ v,
+    const scalar lo,
+    const scalar hi,
+    const scalar xc0,
+    const scalar rdx,
+    const scalar dt,
+    const scalar e,
+    const scalar Bd,
+    const scalar Bu,
+    const scalar Ad,
+    const scalar Au,
+    const label k0,
+    scalar* __restrict__ vMax,
+    scalar sRange[2][2],
+    scalar* __restrict__ sums
+)
+{
+    const scalarLanes zero = {0, 0, 0, 0, 0, 0, 0, 0};
+    const scalarLanes lo8 = zero + lo, hi8 = zero + hi;
+    const scalarLanes lo2 = zero + 2*lo, hi2 = zero + 2*hi;
+    const scalarLanes xc8 = zero + xc0, rdx8 = zero + rdx, dt8 = zero + dt;
+    const scalarLanes me8 = zero + (-e), one = zero + 1;
+    const scalarLanes Bd8 = zero + Bd, Bu8 = zero + Bu;
+    const scalarLanes Ad8 = zero + Ad, Au8 = zero + Au;
+    const scalarLanes km1 = zero + scalar(k0 - 1);
+
+    scalarLanes vm;
+    std::memcpy(&vm, vMax, sizeof(vm));
+    scalarLanes wNew = zero, wNext = zero, nUp = zero, vUp = zero, vDn = zero;
+    scalarLanes sMin = zero + Foam::GREAT, sMax = zero - Foam::GREAT;
+    scalarLanes s2Min = sMin, s2Max = sMax;
+
+    for (label j = 0; j < m; j += 8)
+    {
+        scalarLanes xv, vv;
+        std::memcpy(&xv, x + j, sizeof(xv));
+        std::memcpy(&vv, v + j, sizeof(vv));
+
+        // [35], [19] and the reflection (moveReflect)
+        const auto up = vv > 0;
+        scalarLanes vp = (up ? Bu8 : Bd8)*vv + (up ? Au8 : Ad8);
+        scalarLanes xp = xv + vp*dt8;
+        const auto below = xp < lo8;
+        xp = below ? lo2 - xp : xp;
+        vp = below ? me8*vp : vp;
+        const auto above = xp > hi8;
+        xp = above ? hi2 - xp : xp;
+        vp = above ? me8*vp : vp;
+        xp = xp < lo8 ? lo8 : xp;
+        std::memcpy(x + j, &xp, sizeof(xp));
+        std::memcpy(v + j, &vp, sizeof(vp));
+        const scalarLanes av = vp < 0 ? -vp : vp;
+        vm = av > vm ? av : vm;
+
+        // Weight at x^{n+1}
+        const scalarLanes s = (xp - xc8)*rdx8;
+        sMin = s < sMin ? s : sMin;
+        sMax = s > sMax ? s : sMax;
+        wNew += s - km1;
+
+        // Weight, sign and velocity at the next x~ (reflected)
+        scalarLanes y = xp + vp*dt8;
+        y = y < lo8 ? lo2 - y : y;
+        y = y > hi8 ? hi2 - y : y;
+        y = y < lo8 ? lo8 : y;
+        const scalarLanes s2 = (y - xc8)*rdx8;
+        s2Min = s2 < s2Min ? s2 : s2Min;
+        s2Max = s2 > s2Max ? s2 : s2Max;
+        wNext += s2 - km1;
+        const auto up2 = vp > 0;
+        nUp += up2 ? one : zero;
+        vUp += up2 ? vp : zero;
+        vDn += up2 ? zero : vp;
+    }
+
+    std::memcpy(vMax, &vm, sizeof(vm));
+    sRange[0][0] = sRange[0][1] = sMin[0];
+    sRange[1][0] = sRange[1][1] = s2Min[0];
+    for (int l = 0; l < 8; ++l)
+    {
+        sRange[0][0] = sMin[l] < sRange[0][0] ? sMin[l] : sRange[0][0];
+        sRange[0][1] = sMax[l] > sRange[0][1] ? sMax[l] : sRange[0][1];
+        sRange[1][0] = s2Min[l] < sRange[1][0] ? s2Min[l] : sRange[1][0];
+        sRange[1][1] = s2Max[l] > sRange[1][1] ? s2Max[l] : sRange[1][1];
+    }
+    const scalarLanes* all[5] = {&wNew, &wNext, &nUp, &vUp, &vDn};
+    for (int i = 0; i < 5; ++i)
+    {
+        std::memcpy(sums + 8*i, all[i], sizeof(scalarLanes));
+    }
+}
+
 } // End anonymous namespace
 
 
@@ -234,6 +371,81 @@ void Foam::mppic1D::fusedParcelKernel::moveUniform
     else callMoveUniformLoop(false, false);
 
     #undef callMoveUniformLoop
+}
+
+
+__attribute__((target_clones("avx512f", "default")))
+void Foam::mppic1D::fusedParcelKernel::moveOneSegment
+(
+    const label p0,
+    const label m,
+    scalar* __restrict__ x,
+    scalar* __restrict__ v,
+    const inputs& in,
+    outputs& out,
+    laneSums& sums
+) const
+{
+    const label N = N_;
+    const label k0 = in.key % (N + 1);
+    const label c0 = 2*in.key;
+    scalar sRange[2][2];
+    scalar lanes[5][8];
+    moveOneSegmentLoop
+    (
+        m, x + p0, v + p0, lo_, hi_, xc0_, rdx_, in.dt, in.e,
+        in.B[c0], in.B[c0 + 1], in.A[c0], in.A[c0 + 1], k0, out.vMax,
+        sRange, &lanes[0][0]
+    );
+
+    // Segment k0 holds s in [k0 - 1, k0), segment 0 all s < 0, segment N
+    // all s >= N - 1 (columnMesh::uniformSegment); there the weight is the
+    // constant 1 or 0 rather than s - (k0 - 1)
+    auto inK0 = [k0, N](const scalar* r)
+    {
+        return (k0 == 0 || r[0] >= scalar(k0 - 1)) && (k0 == N || r[1] < k0);
+    };
+    const scalar wEnd = k0 == 0 ? 1 : 0;
+    auto weights = [&](const scalar* l, scalar* w)
+    {
+        for (label i = 0; i < 8; ++i)
+        {
+            w[i] = k0 == 0 || k0 == N ? (m/8)*wEnd : l[i];
+        }
+    };
+
+    sums.k = k0;
+    sums.newOne = inK0(sRange[0]);
+    sums.nextOne = inK0(sRange[1]);
+    weights(lanes[0], sums.wNew);
+    weights(lanes[1], sums.wNext);
+    std::memcpy(sums.nUp, lanes[2], sizeof(sums.nUp));
+    std::memcpy(sums.vUp, lanes[3], sizeof(sums.vUp));
+    std::memcpy(sums.vDn, lanes[4], sizeof(sums.vDn));
+
+    if (!sums.newOne)
+    {
+        locateUniform<false>
+        (
+            m, x + p0, v + p0, N, lo_, hi_, xc0_, rdx_, in.dt,
+            out.kNew, out.wNew
+        );
+    }
+    if (sums.nextOne)
+    {
+        out.nextKey = in.key;
+    }
+    else
+    {
+        locateUniform<true>
+        (
+            m, x + p0, v + p0, N, lo_, hi_, xc0_, rdx_, in.dt,
+            out.kNext, out.wNext
+        );
+        out.nextKey = chunkKey(m, out.kNext, nullptr, N);
+        out.nextKey =
+            out.nextKey < 0 ? -1 : (in.key/(N + 1))*(N + 1) + out.nextKey;
+    }
 }
 
 

@@ -107,6 +107,23 @@ public:
         label nextKey;
     };
 
+    //- A chunk's sums from moveOneSegment, of parcels of one volume, in
+    //  eight lanes (lane l holds the parcels j = l mod 8, as thetaRunSum
+    //  and faceRunSum sum them)
+    struct laneSums
+    {
+        //- Whether all x^{n+1}, and all next x~, lie in segment k
+        bool newOne, nextOne;
+        label k;
+
+        //- Sum of the upper weights at x^{n+1} and at the next x~
+        scalar wNew[8], wNext[8];
+
+        //- At the next x~: number of parcels with v > 0, sum of v over
+        //  those and over the others
+        scalar nUp[8], vUp[8], vDn[8];
+    };
+
 
 private:
 
@@ -172,6 +189,32 @@ public:
             scalar* v,
             const inputs& in,
             outputs& out
+        ) const;
+
+        //- Whether moveOneSegment takes a chunk of m parcels: a uniform
+        //  column, a full chunk whose x~ lie in one segment and species
+        //  (in.key), no stress interpolation
+        bool oneSegment(const label m, const inputs& in) const
+        {
+            return rdx_ > 0 && m == maxChunk && in.key >= 0 && !in.accLo;
+        }
+
+        //- move for a chunk that oneSegment takes, in one loop that also
+        //  forms the chunk's sums in lanes, on the guess that x^{n+1}, and
+        //  the next x~, lie in the segment of x~ too. Where a guess fails
+        //  (sums.newOne or nextOne false), the segments and weights are
+        //  in out as move leaves them and the caller sums those. The sums
+        //  equal those of thetaRunSum::add and faceRunSum::add on move's
+        //  outputs to the last bit
+        void moveOneSegment
+        (
+            const label p0,
+            const label m,
+            scalar* x,
+            scalar* v,
+            const inputs& in,
+            outputs& out,
+            laneSums& sums
         ) const;
 
         //- Locate the next x~ only (the parcels do not move)

@@ -280,6 +280,8 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
     parcelSteps_(0),
     steps_(0),
     fastestStep_(0),
+    chunksMoved_(0),
+    chunksOneLoop_(0),
     dt_(0),
     soundSpeedMax_(0),
     alpha_

@@ -230,6 +230,11 @@ private:
             //  least disturbed by other load on the machine)
             scalar fastestStep_;
 
+            //- Chunks the fused pass moved, and those it moved in one loop
+            //  (fusedParcelKernel::moveOneSegment): how well sorted the
+            //  parcels are
+            scalar chunksMoved_, chunksOneLoop_;
+
 
         // Work arrays
 

@@ -227,6 +227,47 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
         if (Move)
         {
             in.key = keysKnown ? chunkKeys_[chunk] : -1;
+
+            // The usual chunk, of one segment and species: one loop
+            if (!PerParcelNumber && kernel.oneSegment(m, in))
+            {
+                const label sp = MultiSpecies ? in.key/(N + 1) : 0;
+                fusedParcelKernel::laneSums sums;
+                kernel.moveOneSegment(p0, m, x, v, in, out, sums);
+                chunkKeys_[chunk] = out.nextKey;
+                ++chunksOneLoop_;
+                if (MultiSpecies && !(sums.newOne && sums.nextOne))
+                {
+                    std::fill(vol, vol + m, volS[sp]);
+                }
+                if (sums.newOne)
+                {
+                    thetaNew.addLanes(sums.k, m, volS[sp], sums.wNew);
+                }
+                else
+                {
+                    thetaNew.add(m, kNew, wNew, vol);
+                }
+                if (sums.nextOne)
+                {
+                    thetaNext.addLanes(sums.k, m, volS[sp], sums.wNext);
+                    faceNext.addLanes
+                    (
+                        sums.k*nS + sp, m, volS[sp], sums.nUp, sums.vUp,
+                        sums.vDn
+                    );
+                }
+                else
+                {
+                    thetaNext.add(m, kNext, wNext, vol);
+                    faceNext.add
+                    (
+                        m, kNext, MultiSpecies ? id + p0 : nullptr, vol,
+                        v + p0
+                    );
+                }
+                continue;
+            }
             kernel.move(p0, m, x, v, in, out);
         }
         else
@@ -254,6 +295,10 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
         }
         thetaNext.add(m, kNext, wNext, vol);
         faceNext.add(m, kNext, MultiSpecies ? id + p0 : nullptr, vol, v + p0);
+    }
+    if (Move)
+    {
+        chunksMoved_ += nChunks;
     }
     thetaNext.finish();
     faceNext.finish();

@@ -708,8 +708,16 @@ void Foam::mppic1D::mppicColumn::reportTiming() const
         << "    fastest step " << 1e9*fastestStep_
         << " ns per parcel-step (this processor)" << nl
         << "    grid solve " << 1e6*timeGrid_/steps_ << " us per step, "
-        << 1e9*timeGrid_/(steps_*column_.nCells()) << " ns per cell" << nl
-        << endl;
+        << 1e9*timeGrid_/(steps_*column_.nCells()) << " ns per cell"
+        << nl;
+    const scalar moved = returnReduce(chunksMoved_, sumOp<scalar>());
+    if (moved > 0)
+    {
+        Info<< "    fused pass: "
+            << 100*returnReduce(chunksOneLoop_, sumOp<scalar>())/moved
+            << "% of " << moved << " chunk moves in one loop" << nl;
+    }
+    Info<< endl;
 }
 
 

@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "faceRunSum.H"
+#include "scalarLanes.H"
 #include <cstring>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -89,16 +90,43 @@ void Foam::mppic1D::faceRunSum::add
 
     // One segment and species: eight lanes (as thetaRunSum), added in a
     // fixed order
-    typedef scalar lanes __attribute__((vector_size(8*sizeof(scalar))));
-    const lanes zero = {0, 0, 0, 0, 0, 0, 0, 0};
-    lanes a[4] = {zero, zero, zero, zero};
+    const scalarLanes zero = {0, 0, 0, 0, 0, 0, 0, 0};
+
+    // One volume: the number of parcels with v > 0 and the sums of v
+    if (sameVolume(m, vol))
+    {
+        const scalarLanes one = zero + 1;
+        scalarLanes a[3] = {zero, zero, zero};
+        label j = 0;
+        for (; j + 8 <= m; j += 8)
+        {
+            scalarLanes ul;
+            std::memcpy(&ul, v + j, sizeof(scalarLanes));
+            a[0] += ul > 0 ? one : zero;
+            a[1] += ul > 0 ? ul : zero;
+            a[2] += ul > 0 ? zero : ul;
+        }
+        for (label l = 0; j + l < m; ++l)
+        {
+            const bool up = v[j + l] > 0;
+            a[0][l] += up ? 1 : 0;
+            a[1][l] += up ? v[j + l] : 0;
+            a[2][l] += up ? 0 : v[j + l];
+        }
+        scalar a8[3][8];
+        std::memcpy(a8, a, sizeof(a8));
+        addLanes(key0, m, vol[0], a8[0], a8[1], a8[2]);
+        return;
+    }
+
+    scalarLanes a[4] = {zero, zero, zero, zero};
     label j = 0;
     for (; j + 8 <= m; j += 8)
     {
-        lanes vl, ul;
-        std::memcpy(&vl, vol + j, sizeof(lanes));
-        std::memcpy(&ul, v + j, sizeof(lanes));
-        const lanes vv = vl*ul;
+        scalarLanes vl, ul;
+        std::memcpy(&vl, vol + j, sizeof(scalarLanes));
+        std::memcpy(&ul, v + j, sizeof(scalarLanes));
+        const scalarLanes vv = vl*ul;
         a[0] += ul > 0 ? vl : zero;
         a[1] += ul > 0 ? zero : vl;
         a[2] += ul > 0 ? vv : zero;
@@ -118,10 +146,27 @@ void Foam::mppic1D::faceRunSum::add
     if (key0 != key_) start(key0);
     for (label i = 0; i < 4; ++i)
     {
-        const lanes& b = a[i];
-        run_[i] +=
-            ((b[0] + b[1]) + (b[2] + b[3])) + ((b[4] + b[5]) + (b[6] + b[7]));
+        run_[i] += laneTotal(&a[i][0]);
     }
+}
+
+
+void Foam::mppic1D::faceRunSum::addLanes
+(
+    const label key,
+    const label m,
+    const scalar vol,
+    const scalar* nUp,
+    const scalar* vUp,
+    const scalar* vDn
+)
+{
+    const scalar n = laneTotal(nUp);
+    if (key != key_) start(key);
+    run_[0] += vol*n;
+    run_[1] += vol*(m - n);
+    run_[2] += vol*laneTotal(vUp);
+    run_[3] += vol*laneTotal(vDn);
 }
 
 

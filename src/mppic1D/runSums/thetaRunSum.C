@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "thetaRunSum.H"
+#include "scalarLanes.H"
 #include <cstring>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -73,15 +74,36 @@ void Foam::mppic1D::thetaRunSum::add
 
     // One segment: eight lanes (GCC vector type: the same lane-wise sums
     // in every instruction set), added in a fixed order
-    typedef scalar lanes __attribute__((vector_size(8*sizeof(scalar))));
-    lanes lo = {0, 0, 0, 0, 0, 0, 0, 0};
-    lanes hi = lo;
+    // One volume (one species, one nParticle): the sum of the weights
+    // only, in eight lanes (scalarLanes.H)
+    if (sameVolume(m, vol))
+    {
+        scalarLanes wSum = {0, 0, 0, 0, 0, 0, 0, 0};
+        label j = 0;
+        for (; j + 8 <= m; j += 8)
+        {
+            scalarLanes wl;
+            std::memcpy(&wl, w + j, sizeof(scalarLanes));
+            wSum += wl;
+        }
+        for (label l = 0; j + l < m; ++l)
+        {
+            wSum[l] += w[j + l];
+        }
+        scalar w8[8];
+        std::memcpy(w8, &wSum, sizeof(w8));
+        addLanes(k0, m, vol[0], w8);
+        return;
+    }
+
+    scalarLanes lo = {0, 0, 0, 0, 0, 0, 0, 0};
+    scalarLanes hi = lo;
     label j = 0;
     for (; j + 8 <= m; j += 8)
     {
-        lanes wl, vl;
-        std::memcpy(&wl, w + j, sizeof(lanes));
-        std::memcpy(&vl, vol + j, sizeof(lanes));
+        scalarLanes wl, vl;
+        std::memcpy(&wl, w + j, sizeof(scalarLanes));
+        std::memcpy(&vl, vol + j, sizeof(scalarLanes));
         lo += (1 - wl)*vl;
         hi += wl*vl;
     }
@@ -92,10 +114,23 @@ void Foam::mppic1D::thetaRunSum::add
     }
 
     if (k0 != k_) start(k0);
-    lo_ += ((lo[0] + lo[1]) + (lo[2] + lo[3]))
-         + ((lo[4] + lo[5]) + (lo[6] + lo[7]));
-    hi_ += ((hi[0] + hi[1]) + (hi[2] + hi[3]))
-         + ((hi[4] + hi[5]) + (hi[6] + hi[7]));
+    lo_ += laneTotal(&lo[0]);
+    hi_ += laneTotal(&hi[0]);
+}
+
+
+void Foam::mppic1D::thetaRunSum::addLanes
+(
+    const label k,
+    const label m,
+    const scalar vol,
+    const scalar* w
+)
+{
+    const scalar W = laneTotal(w);
+    if (k != k_) start(k);
+    lo_ += vol*(m - W);
+    hi_ += vol*W;
 }
 
 
