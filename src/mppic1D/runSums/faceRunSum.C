@@ -57,12 +57,13 @@ void Foam::mppic1D::faceRunSum::add
 )
 {
     const label nS = nS_;
-    // One segment and species? (integer or-reductions: vectorised)
-    const label key0 = k[0]*nS + (s ? s[0] : 0);
-    label differ = 0;
+
+    // Segment range and one species? (integer reductions: vectorised)
+    label kMin = k[0], kMax = k[0], differ = 0;
     for (label j = 0; j < m; ++j)
     {
-        differ |= k[j] ^ k[0];
+        kMin = k[j] < kMin ? k[j] : kMin;
+        kMax = k[j] > kMax ? k[j] : kMax;
     }
     if (s)
     {
@@ -71,9 +72,55 @@ void Foam::mppic1D::faceRunSum::add
             differ |= s[j] ^ s[0];
         }
     }
-    const bool one = differ == 0;
+    const label s0 = s ? s[0] : 0;
+    const scalarLanes zero = {0, 0, 0, 0, 0, 0, 0, 0};
 
-    if (!one)
+    // One or two neighbouring segments, one species and volume: per
+    // segment the number of parcels with v > 0 and the sums of v
+    if (!differ && kMax - kMin <= 1 && sameVolume(m, vol))
+    {
+        const scalarLanes one = zero + 1, k0 = zero + scalar(kMin);
+        scalarLanes a[2][4] = {{zero, zero, zero, zero}, {zero, zero, zero, zero}};
+        label j = 0;
+        for (; j + 8 <= m; j += 8)
+        {
+            scalarLanes ul;
+            labelLanes kl;
+            std::memcpy(&ul, v + j, sizeof(scalarLanes));
+            std::memcpy(&kl, k + j, sizeof(labelLanes));
+            const auto upper = __builtin_convertvector(kl, scalarLanes) > k0;
+            const scalarLanes n = ul > 0 ? one : zero;
+            const scalarLanes vu = ul > 0 ? ul : zero;
+            const scalarLanes vd = ul > 0 ? zero : ul;
+            a[0][0] += upper ? zero : n;
+            a[0][1] += upper ? zero : vu;
+            a[0][2] += upper ? zero : vd;
+            a[1][0] += upper ? n : zero;
+            a[1][1] += upper ? vu : zero;
+            a[1][2] += upper ? vd : zero;
+            a[1][3] += upper ? one : zero;
+        }
+        for (label l = 0; j + l < m; ++l)
+        {
+            const label r = k[j + l] > kMin;
+            const bool up = v[j + l] > 0;
+            a[r][0][l] += up ? 1 : 0;
+            a[r][1][l] += up ? v[j + l] : 0;
+            a[r][2][l] += up ? 0 : v[j + l];
+            a[1][3][l] += r;
+        }
+        scalar a8[2][4][8];
+        std::memcpy(a8, a, sizeof(a8));
+        const scalar nHi = laneTotal(a8[1][3]);
+        addLanes(kMin*nS + s0, m - nHi, vol[0], a8[0][0], a8[0][1], a8[0][2]);
+        if (kMax > kMin)
+        {
+            addLanes(kMax*nS + s0, nHi, vol[0], a8[1][0], a8[1][1], a8[1][2]);
+        }
+        return;
+    }
+
+    if (differ || kMax > kMin)
     {
         for (label j = 0; j < m; ++j)
         {
@@ -88,37 +135,9 @@ void Foam::mppic1D::faceRunSum::add
         return;
     }
 
-    // One segment and species: eight lanes (as thetaRunSum), added in a
-    // fixed order
-    const scalarLanes zero = {0, 0, 0, 0, 0, 0, 0, 0};
-
-    // One volume: the number of parcels with v > 0 and the sums of v
-    if (sameVolume(m, vol))
-    {
-        const scalarLanes one = zero + 1;
-        scalarLanes a[3] = {zero, zero, zero};
-        label j = 0;
-        for (; j + 8 <= m; j += 8)
-        {
-            scalarLanes ul;
-            std::memcpy(&ul, v + j, sizeof(scalarLanes));
-            a[0] += ul > 0 ? one : zero;
-            a[1] += ul > 0 ? ul : zero;
-            a[2] += ul > 0 ? zero : ul;
-        }
-        for (label l = 0; j + l < m; ++l)
-        {
-            const bool up = v[j + l] > 0;
-            a[0][l] += up ? 1 : 0;
-            a[1][l] += up ? v[j + l] : 0;
-            a[2][l] += up ? 0 : v[j + l];
-        }
-        scalar a8[3][8];
-        std::memcpy(a8, a, sizeof(a8));
-        addLanes(key0, m, vol[0], a8[0], a8[1], a8[2]);
-        return;
-    }
-
+    // One segment and species, volumes that differ: lanes of the volume
+    // sums
+    const label key0 = kMin*nS + s0;
     scalarLanes a[4] = {zero, zero, zero, zero};
     label j = 0;
     for (; j + 8 <= m; j += 8)
@@ -154,17 +173,17 @@ void Foam::mppic1D::faceRunSum::add
 void Foam::mppic1D::faceRunSum::addLanes
 (
     const label key,
-    const label m,
+    const scalar n,
     const scalar vol,
     const scalar* nUp,
     const scalar* vUp,
     const scalar* vDn
 )
 {
-    const scalar n = laneTotal(nUp);
+    const scalar u = laneTotal(nUp);
     if (key != key_) start(key);
-    run_[0] += vol*n;
-    run_[1] += vol*(m - n);
+    run_[0] += vol*u;
+    run_[1] += vol*(n - u);
     run_[2] += vol*laneTotal(vUp);
     run_[3] += vol*laneTotal(vDn);
 }

@@ -87,13 +87,13 @@ public:
             const scalar* v
         );
 
-        //- Add a chunk of m parcels of one key k nS + s and one volume
-        //  vol, given in eight lanes (scalarLanes.H) the number with
-        //  v > 0, the sum of v over those and over the others
+        //- Add n parcels of one key k nS + s and one volume vol, given in
+        //  eight lanes (scalarLanes.H) the number with v > 0, the sum of v
+        //  over those and over the others
         void addLanes
         (
             const label key,
-            const label m,
+            const scalar n,
             const scalar vol,
             const scalar* nUp,
             const scalar* vUp,

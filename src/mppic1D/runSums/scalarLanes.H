@@ -24,9 +24,10 @@ Description
     Lanes cross function boundaries as scalar[8] only: the vector type's
     calling convention differs between the function clones.
 
-    A chunk of one segment whose parcels have one volume (one species and
-    nParticle) is summed as vol times lane sums of the weights, and of the
-    number and velocity of parcels with v > 0 and v <= 0.
+    A chunk of one segment, or of two neighbouring ones, whose parcels
+    have one volume (one species and nParticle) is summed per segment as
+    vol times lane sums of the weights, and of the number and velocity of
+    parcels with v > 0 and v <= 0; the lower segment's run first.
 
 \*---------------------------------------------------------------------------*/
 
@@ -45,8 +46,9 @@ namespace Foam
 namespace mppic1D
 {
 
-//- Eight scalars in one vector
+//- Eight scalars in one vector, and eight labels
 typedef scalar scalarLanes __attribute__((vector_size(8*sizeof(scalar))));
+typedef label labelLanes __attribute__((vector_size(8*sizeof(label))));
 
 //- The lanes' total, added pairwise in a fixed order
 inline scalar laneTotal(const scalar* l)

@@ -52,16 +52,55 @@ void Foam::mppic1D::thetaRunSum::add
     const scalar* __restrict__ vol
 )
 {
-    // One segment? (an integer or-reduction: vectorised)
-    const label k0 = k[0];
-    label differ = 0;
+    // Segment range (integer reductions: vectorised)
+    label kMin = k[0], kMax = k[0];
     for (label j = 0; j < m; ++j)
     {
-        differ |= k[j] ^ k0;
+        kMin = k[j] < kMin ? k[j] : kMin;
+        kMax = k[j] > kMax ? k[j] : kMax;
     }
-    const bool one = differ == 0;
 
-    if (!one)
+    // One or two neighbouring segments, one volume (one species and
+    // nParticle): per segment the sum of the weights, in eight lanes
+    // (scalarLanes.H)
+    if (kMax - kMin <= 1 && sameVolume(m, vol))
+    {
+        const scalarLanes zero = {0, 0, 0, 0, 0, 0, 0, 0};
+        const scalarLanes one = zero + 1, k0 = zero + scalar(kMin);
+        scalarLanes wLo = zero, wHi = zero, nHi = zero;
+        label j = 0;
+        for (; j + 8 <= m; j += 8)
+        {
+            scalarLanes wl;
+            labelLanes kl;
+            std::memcpy(&wl, w + j, sizeof(scalarLanes));
+            std::memcpy(&kl, k + j, sizeof(labelLanes));
+            const auto upper = __builtin_convertvector(kl, scalarLanes) > k0;
+            wLo += upper ? zero : wl;
+            wHi += upper ? wl : zero;
+            nHi += upper ? one : zero;
+        }
+        for (label l = 0; j + l < m; ++l)
+        {
+            const bool upper = k[j + l] > kMin;
+            wLo[l] += upper ? 0 : w[j + l];
+            wHi[l] += upper ? w[j + l] : 0;
+            nHi[l] += upper ? 1 : 0;
+        }
+        scalar lanes[3][8];
+        std::memcpy(lanes, &wLo, sizeof(lanes[0]));
+        std::memcpy(lanes[1], &wHi, sizeof(lanes[1]));
+        std::memcpy(lanes[2], &nHi, sizeof(lanes[2]));
+        const scalar n = laneTotal(lanes[2]);
+        addLanes(kMin, m - n, vol[0], lanes[0]);
+        if (kMax > kMin)
+        {
+            addLanes(kMax, n, vol[0], lanes[1]);
+        }
+        return;
+    }
+
+    if (kMax > kMin)
     {
         for (label j = 0; j < m; ++j)
         {
@@ -72,30 +111,8 @@ void Foam::mppic1D::thetaRunSum::add
         return;
     }
 
-    // One segment: eight lanes (GCC vector type: the same lane-wise sums
-    // in every instruction set), added in a fixed order
-    // One volume (one species, one nParticle): the sum of the weights
-    // only, in eight lanes (scalarLanes.H)
-    if (sameVolume(m, vol))
-    {
-        scalarLanes wSum = {0, 0, 0, 0, 0, 0, 0, 0};
-        label j = 0;
-        for (; j + 8 <= m; j += 8)
-        {
-            scalarLanes wl;
-            std::memcpy(&wl, w + j, sizeof(scalarLanes));
-            wSum += wl;
-        }
-        for (label l = 0; j + l < m; ++l)
-        {
-            wSum[l] += w[j + l];
-        }
-        scalar w8[8];
-        std::memcpy(w8, &wSum, sizeof(w8));
-        addLanes(k0, m, vol[0], w8);
-        return;
-    }
-
+    // One segment, volumes that differ: lanes of the volume sums
+    const label k0 = kMin;
     scalarLanes lo = {0, 0, 0, 0, 0, 0, 0, 0};
     scalarLanes hi = lo;
     label j = 0;
@@ -122,14 +139,14 @@ void Foam::mppic1D::thetaRunSum::add
 void Foam::mppic1D::thetaRunSum::addLanes
 (
     const label k,
-    const label m,
+    const scalar n,
     const scalar vol,
     const scalar* w
 )
 {
     const scalar W = laneTotal(w);
     if (k != k_) start(k);
-    lo_ += vol*(m - W);
+    lo_ += vol*(n - W);
     hi_ += vol*W;
 }
 

@@ -86,12 +86,12 @@ public:
             const scalar* vol
         );
 
-        //- Add a chunk of m parcels of one segment k and one volume vol,
-        //  given the sum of their weights w in eight lanes (scalarLanes.H)
+        //- Add n parcels of one segment k and one volume vol, given the
+        //  sum of their weights w in eight lanes (scalarLanes.H)
         void addLanes
         (
             const label k,
-            const label m,
+            const scalar n,
             const scalar vol,
             const scalar* w
         );
