@@ -6,9 +6,9 @@ two-pass scheme (sums, then move; fusedParcelPass false), case by case:
   one species in two sets with different nParticle (nParticle read per
   parcel), Ps 500 with stressInterpolation sparse (uniform and graded),
   and granular sedimentation and binary separation with 100 times the
-  parcels (about 2000 a cell: most chunks lie in one segment and take the
-  kernel's one-loop path; the log's share of those is bounded below: a
-  chunk in eight straddles two segments), each run 1 s both ways: theta,
+  parcels (about 2000 a cell: nearly every chunk lies in one segment or
+  two and takes the kernel's one-loop path, whose share in the log is
+  bounded below), each run 1 s both ways: theta,
   gas mass per volume and parcel positions agree to round-off amplified over the steps (tolerance 1e-9
   relative; the terms of the face sums are grouped differently, nothing
   else differs);
@@ -166,7 +166,7 @@ def main():
     compare("granularSedimentation", "sparseStress", edit=sparse_stress)
     compare("granularSedimentationGmsh", "gmshSparseStress", edit=sparse_stress)
     compare("granularSedimentation", "granularDense", edit=dense,
-            one_loop=75)
+            one_loop=90)
     compare("binarySeparation", "binaryDense", edit=dense, one_loop=50)
     compare("granularSedimentation", "twoSets", edit=two_sets,
             expect="fused (one pass a step; drag per species and cell, "

@@ -336,7 +336,7 @@ def test_dense():
     m = re.search(r"fused pass: ([\d.e+-]+)% of", out)
     share = float(m.group(1)) if m else 0.0
     ok, n, diff = same_files(full, case, "2")
-    check("restart.dense", ok and share > 75,
+    check("restart.dense", ok and share > 90,
           "(50000 parcels, restart from 1 s: %d files at 2 s %s; %.1f%% of "
           "chunk moves in one loop)"
           % (n, "byte-identical" if ok else "DIFFER: %s" % diff[:3], share))

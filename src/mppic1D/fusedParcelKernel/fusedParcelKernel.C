@@ -225,14 +225,17 @@ __attribute__((always_inline)) inline void locateUniform
 
 using Foam::mppic1D::scalarLanes;
 
-// The one-segment chunk in one loop of lanes: [35] with the table
-// entries of the chunk's segment selected by the sign of v, [19]
-// reflected, and the lane sums at x^{n+1} and at the next x~ on the guess
-// that they lie in segment k0 too. For that segment the weight of
-// columnMesh::uniformWeight is s - (k0 - 1); the range of s tells whether
-// the guess held. Each operation is one that moveUniformLoop, columnMesh
-// and the run sums perform, so the results are theirs to the last bit
-__attribute__((always_inline)) inline void moveOneSegmentLoop
+// A chunk whose x~ lie in segment k0 (Span: in k0 and k0 + 1) in one
+// loop of lanes: [35] with the table entries selected by the sign of v
+// (and the segment of x~), [19] reflected, and per segment the lane sums
+// at x^{n+1} and at the next x~, on the guess that these lie in the same
+// segments. Segment k0 + 1 holds s >= k0 and its weight is s - k0, that
+// of segment k0 is s - (k0 - 1) (columnMesh::uniformSegment and
+// uniformWeight); the range of s tells whether the guess held. Each
+// operation is one that moveUniformLoop, columnMesh and the run sums
+// perform, so the results are theirs to the last bit
+template<bool Span>
+__attribute__((always_inline)) inline void moveInLanesLoop
 (
     const label m,
     scalar* __restrict__ x,
@@ -243,10 +246,8 @@ __attribute__((always_inline)) inline void moveOneSegmentLoop
     const scalar rdx,
     const scalar dt,
     const scalar e,
-    const scalar Bd,
-    const scalar Bu,
-    const scalar Ad,
-    const scalar Au,
+    const scalar* __restrict__ B,
+    const scalar* __restrict__ A,
     const label k0,
     scalar* __restrict__ vMax,
     scalar sRange[2][2],
@@ -258,13 +259,20 @@ __attribute__((always_inline)) inline void moveOneSegmentLoop
     const scalarLanes lo2 = zero + 2*lo, hi2 = zero + 2*hi;
     const scalarLanes xc8 = zero + xc0, rdx8 = zero + rdx, dt8 = zero + dt;
     const scalarLanes me8 = zero + (-e), one = zero + 1;
-    const scalarLanes Bd8 = zero + Bd, Bu8 = zero + Bu;
-    const scalarLanes Ad8 = zero + Ad, Au8 = zero + Au;
-    const scalarLanes km1 = zero + scalar(k0 - 1);
+    const scalarLanes Bd8 = zero + B[0], Bu8 = zero + B[1];
+    const scalarLanes Ad8 = zero + A[0], Au8 = zero + A[1];
+    const scalarLanes Bd1 = zero + B[Span ? 2 : 0], Bu1 = zero + B[Span ? 3 : 1];
+    const scalarLanes Ad1 = zero + A[Span ? 2 : 0], Au1 = zero + A[Span ? 3 : 1];
+    const scalarLanes km1 = zero + scalar(k0 - 1), k08 = zero + scalar(k0);
 
     scalarLanes vm;
     std::memcpy(&vm, vMax, sizeof(vm));
-    scalarLanes wNew = zero, wNext = zero, nUp = zero, vUp = zero, vDn = zero;
+    // Per segment (lower, upper): weights at x^{n+1}, at the next x~, and
+    // at the next x~ the number with v > 0 and the sums of v; the number
+    // in the upper segment at x^{n+1} and at the next x~
+    scalarLanes wNew[2] = {zero, zero}, wNext[2] = {zero, zero};
+    scalarLanes nUp[2] = {zero, zero}, vUp[2] = {zero, zero};
+    scalarLanes vDn[2] = {zero, zero}, nHi[2] = {zero, zero};
     scalarLanes sMin = zero + Foam::GREAT, sMax = zero - Foam::GREAT;
     scalarLanes s2Min = sMin, s2Max = sMax;
 
@@ -276,7 +284,19 @@ __attribute__((always_inline)) inline void moveOneSegmentLoop
 
         // [35], [19] and the reflection (moveReflect)
         const auto up = vv > 0;
-        scalarLanes vp = (up ? Bu8 : Bd8)*vv + (up ? Au8 : Ad8);
+        scalarLanes b = up ? Bu8 : Bd8, a = up ? Au8 : Ad8;
+        if (Span)
+        {
+            // Segment of x~ (reflected as columnMesh::reflected)
+            scalarLanes y = xv + vv*dt8;
+            y = y < lo8 ? lo2 - y : y;
+            y = y > hi8 ? hi2 - y : y;
+            y = y < lo8 ? lo8 : y;
+            const auto upper = (y - xc8)*rdx8 >= k08;
+            b = upper ? (up ? Bu1 : Bd1) : b;
+            a = upper ? (up ? Au1 : Ad1) : a;
+        }
+        scalarLanes vp = b*vv + a;
         scalarLanes xp = xv + vp*dt8;
         const auto below = xp < lo8;
         xp = below ? lo2 - xp : xp;
@@ -294,7 +314,17 @@ __attribute__((always_inline)) inline void moveOneSegmentLoop
         const scalarLanes s = (xp - xc8)*rdx8;
         sMin = s < sMin ? s : sMin;
         sMax = s > sMax ? s : sMax;
-        wNew += s - km1;
+        if (Span)
+        {
+            const auto upper = s >= k08;
+            wNew[0] += upper ? zero : s - km1;
+            wNew[1] += upper ? s - k08 : zero;
+            nHi[0] += upper ? one : zero;
+        }
+        else
+        {
+            wNew[0] += s - km1;
+        }
 
         // Weight, sign and velocity at the next x~ (reflected)
         scalarLanes y = xp + vp*dt8;
@@ -304,11 +334,30 @@ __attribute__((always_inline)) inline void moveOneSegmentLoop
         const scalarLanes s2 = (y - xc8)*rdx8;
         s2Min = s2 < s2Min ? s2 : s2Min;
         s2Max = s2 > s2Max ? s2 : s2Max;
-        wNext += s2 - km1;
         const auto up2 = vp > 0;
-        nUp += up2 ? one : zero;
-        vUp += up2 ? vp : zero;
-        vDn += up2 ? zero : vp;
+        const scalarLanes n = up2 ? one : zero;
+        const scalarLanes vu = up2 ? vp : zero;
+        const scalarLanes vd = up2 ? zero : vp;
+        if (Span)
+        {
+            const auto upper = s2 >= k08;
+            wNext[0] += upper ? zero : s2 - km1;
+            wNext[1] += upper ? s2 - k08 : zero;
+            nHi[1] += upper ? one : zero;
+            nUp[0] += upper ? zero : n;
+            vUp[0] += upper ? zero : vu;
+            vDn[0] += upper ? zero : vd;
+            nUp[1] += upper ? n : zero;
+            vUp[1] += upper ? vu : zero;
+            vDn[1] += upper ? vd : zero;
+        }
+        else
+        {
+            wNext[0] += s2 - km1;
+            nUp[0] += n;
+            vUp[0] += vu;
+            vDn[0] += vd;
+        }
     }
 
     std::memcpy(vMax, &vm, sizeof(vm));
@@ -321,8 +370,12 @@ __attribute__((always_inline)) inline void moveOneSegmentLoop
         sRange[1][0] = s2Min[l] < sRange[1][0] ? s2Min[l] : sRange[1][0];
         sRange[1][1] = s2Max[l] > sRange[1][1] ? s2Max[l] : sRange[1][1];
     }
-    const scalarLanes* all[5] = {&wNew, &wNext, &nUp, &vUp, &vDn};
-    for (int i = 0; i < 5; ++i)
+    const scalarLanes* all[12] =
+    {
+        &wNew[0], &wNew[1], &nHi[0], &wNext[0], &wNext[1], &nHi[1],
+        &nUp[0], &nUp[1], &vUp[0], &vUp[1], &vDn[0], &vDn[1]
+    };
+    for (int i = 0; i < 12; ++i)
     {
         std::memcpy(sums + 8*i, all[i], sizeof(scalarLanes));
     }
@@ -362,7 +415,8 @@ void Foam::mppic1D::fusedParcelKernel::moveUniform
         (                                                                    \
             m, x + p0, v + p0, Multi ? in.typeId + p0 : nullptr, N_, lo_,    \
             hi_, xc0_, rdx_, in.dt, in.e, in.B, in.A, in.accLo, in.accHi,    \
-            in.key, out.kNew, out.wNew, out.kNext, out.wNext, out.vMax       \
+            in.code >= 0 && !(in.code & 1) ? in.code >> 1 : -1, out.kNew,   \
+            out.wNew, out.kNext, out.wNext, out.vMax                         \
         )
 
     if (in.typeId && in.accLo) callMoveUniformLoop(true, true);
@@ -375,7 +429,7 @@ void Foam::mppic1D::fusedParcelKernel::moveUniform
 
 
 __attribute__((target_clones("avx512f", "default")))
-void Foam::mppic1D::fusedParcelKernel::moveOneSegment
+void Foam::mppic1D::fusedParcelKernel::moveInLanes
 (
     const label p0,
     const label m,
@@ -387,43 +441,60 @@ void Foam::mppic1D::fusedParcelKernel::moveOneSegment
 ) const
 {
     const label N = N_;
-    const label k0 = in.key % (N + 1);
-    const label c0 = 2*in.key;
+    const label key = in.code >> 1, span = in.code & 1;
+    const label k0 = key % (N + 1);
+    const label c0 = 2*key;
     scalar sRange[2][2];
-    scalar lanes[5][8];
-    moveOneSegmentLoop
-    (
-        m, x + p0, v + p0, lo_, hi_, xc0_, rdx_, in.dt, in.e,
-        in.B[c0], in.B[c0 + 1], in.A[c0], in.A[c0 + 1], k0, out.vMax,
-        sRange, &lanes[0][0]
-    );
+    scalar lanes[12][8];
+    if (span)
+    {
+        moveInLanesLoop<true>
+        (
+            m, x + p0, v + p0, lo_, hi_, xc0_, rdx_, in.dt, in.e,
+            in.B + c0, in.A + c0, k0, out.vMax, sRange, &lanes[0][0]
+        );
+    }
+    else
+    {
+        moveInLanesLoop<false>
+        (
+            m, x + p0, v + p0, lo_, hi_, xc0_, rdx_, in.dt, in.e,
+            in.B + c0, in.A + c0, k0, out.vMax, sRange, &lanes[0][0]
+        );
+    }
 
-    // Segment k0 holds s in [k0 - 1, k0), segment 0 all s < 0, segment N
-    // all s >= N - 1 (columnMesh::uniformSegment); there the weight is the
-    // constant 1 or 0 rather than s - (k0 - 1)
-    auto inK0 = [k0, N](const scalar* r)
+    // Segments k0 .. k0 + span hold s in [k0 - 1, k0 + span), where
+    // segment 0 holds all s < 0 and segment N all s >= N - 1
+    // (columnMesh::uniformSegment); in those two the weight is the
+    // constant 1 or 0
+    const label kHi = k0 + span;
+    auto fits = [k0, kHi, N](const scalar* r)
     {
-        return (k0 == 0 || r[0] >= scalar(k0 - 1)) && (k0 == N || r[1] < k0);
+        return (k0 == 0 || r[0] >= scalar(k0 - 1)) && (kHi == N || r[1] < kHi);
     };
-    const scalar wEnd = k0 == 0 ? 1 : 0;
-    auto weights = [&](const scalar* l, scalar* w)
+    auto weights = [&](const scalar* wLo, const scalar* wHi, const scalar* nHi,
+        scalar w[2][8])
     {
-        for (label i = 0; i < 8; ++i)
+        for (label l = 0; l < 8; ++l)
         {
-            w[i] = k0 == 0 || k0 == N ? (m/8)*wEnd : l[i];
+            w[0][l] = k0 == 0 ? m/8 - nHi[l] : (k0 == N ? 0 : wLo[l]);
+            w[1][l] = kHi == N ? 0 : wHi[l];
         }
     };
 
     sums.k = k0;
-    sums.newOne = inK0(sRange[0]);
-    sums.nextOne = inK0(sRange[1]);
-    weights(lanes[0], sums.wNew);
-    weights(lanes[1], sums.wNext);
-    std::memcpy(sums.nUp, lanes[2], sizeof(sums.nUp));
-    std::memcpy(sums.vUp, lanes[3], sizeof(sums.vUp));
-    std::memcpy(sums.vDn, lanes[4], sizeof(sums.vDn));
+    sums.span = span;
+    sums.newFits = fits(sRange[0]);
+    sums.nextFits = fits(sRange[1]);
+    weights(lanes[0], lanes[1], lanes[2], sums.wNew);
+    weights(lanes[3], lanes[4], lanes[5], sums.wNext);
+    std::memcpy(sums.nHiNew, lanes[2], sizeof(sums.nHiNew));
+    std::memcpy(sums.nHiNext, lanes[5], sizeof(sums.nHiNext));
+    std::memcpy(sums.nUp, lanes[6], sizeof(sums.nUp));
+    std::memcpy(sums.vUp, lanes[8], sizeof(sums.vUp));
+    std::memcpy(sums.vDn, lanes[10], sizeof(sums.vDn));
 
-    if (!sums.newOne)
+    if (!sums.newFits)
     {
         locateUniform<false>
         (
@@ -431,9 +502,15 @@ void Foam::mppic1D::fusedParcelKernel::moveOneSegment
             out.kNew, out.wNew
         );
     }
-    if (sums.nextOne)
+    if (sums.nextFits)
     {
-        out.nextKey = in.key;
+        // Two segments narrow to one when either is left empty
+        const scalar nHi = Foam::mppic1D::laneTotal(sums.nHiNext);
+        out.nextCode =
+            !span ? in.code
+          : nHi == 0 ? 2*key
+          : nHi == m ? 2*(key + 1)
+          : in.code;
     }
     else
     {
@@ -442,9 +519,11 @@ void Foam::mppic1D::fusedParcelKernel::moveOneSegment
             m, x + p0, v + p0, N, lo_, hi_, xc0_, rdx_, in.dt,
             out.kNext, out.wNext
         );
-        out.nextKey = chunkKey(m, out.kNext, nullptr, N);
-        out.nextKey =
-            out.nextKey < 0 ? -1 : (in.key/(N + 1))*(N + 1) + out.nextKey;
+        out.nextCode = chunkCode(m, out.kNext, nullptr, N);
+        if (out.nextCode >= 0)
+        {
+            out.nextCode += 2*(key - k0);
+        }
     }
 }
 
@@ -515,12 +594,12 @@ void Foam::mppic1D::fusedParcelKernel::move
     {
         moveGraded(p0, m, x, v, in, out);
     }
-    out.nextKey =
-        chunkKey(m, out.kNext, in.typeId ? in.typeId + p0 : nullptr, N_);
+    out.nextCode =
+        chunkCode(m, out.kNext, in.typeId ? in.typeId + p0 : nullptr, N_);
 }
 
 
-Foam::label Foam::mppic1D::fusedParcelKernel::chunkKey
+Foam::label Foam::mppic1D::fusedParcelKernel::chunkCode
 (
     const label m,
     const label* kNext,
@@ -528,10 +607,11 @@ Foam::label Foam::mppic1D::fusedParcelKernel::chunkKey
     const label N
 )
 {
-    label differ = 0;
+    label kMin = kNext[0], kMax = kNext[0], differ = 0;
     for (label j = 0; j < m; ++j)
     {
-        differ |= kNext[j] ^ kNext[0];
+        kMin = kNext[j] < kMin ? kNext[j] : kMin;
+        kMax = kNext[j] > kMax ? kNext[j] : kMax;
     }
     if (typeId)
     {
@@ -540,7 +620,11 @@ Foam::label Foam::mppic1D::fusedParcelKernel::chunkKey
             differ |= typeId[j] ^ typeId[0];
         }
     }
-    return differ ? -1 : (typeId ? typeId[0] : 0)*(N + 1) + kNext[0];
+    if (differ || kMax - kMin > 1)
+    {
+        return -1;
+    }
+    return 2*((typeId ? typeId[0] : 0)*(N + 1) + kMin) + (kMax - kMin);
 }
 
 
@@ -563,7 +647,7 @@ void Foam::mppic1D::fusedParcelKernel::locateNext
         out.kNext[j] = k;
         out.wNext[j] = column_.upperWeight(k, xt);
     }
-    out.nextKey = chunkKey(m, out.kNext, typeId ? typeId + p0 : nullptr, N_);
+    out.nextCode = chunkCode(m, out.kNext, typeId ? typeId + p0 : nullptr, N_);
 }
 
 

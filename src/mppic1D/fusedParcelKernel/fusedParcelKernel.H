@@ -17,21 +17,25 @@ Class
     Foam::mppic1D::fusedParcelKernel
 
 Description
-    The arithmetic of the fused parcel pass over a chunk of parcels, with
-    no sums: the final update [35] and [19] with the D of x~ [24] and its
-    upwind cell [33], then the segment and hat weight of x^{n+1} (for
-    theta^{n+1} [23]) and of the next step's x~ (for its sums [40],
-    [A1]-[A6]). The caller sums the chunk's results in parcel order.
+    The arithmetic of the fused parcel pass over a chunk of parcels: the
+    final update [35] and [19] with the D of x~ [24] and its upwind cell
+    [33], then the segment and hat weight of x^{n+1} (for theta^{n+1}
+    [23]) and of the next step's x~ (for its sums [40], [A1]-[A6]).
 
-    On a uniform column the loops have no branch and no call, so they
-    vectorise; on processors that have them they run in 512-bit vectors
-    (function clones chosen at load time). The parcels are kept sorted, so
-    most chunks lie in one segment: there the two table entries of [35]
-    are selected by the sign of v rather than gathered, and a chunk whose
-    next x~ the last step found in one segment (inputs::key) skips
-    locating its x~ again. Its segments and weights equal columnMesh's
-    segment and upperWeight to the last bit (the library is built without
-    floating-point contraction), so that theta summed from them is what a
+    The parcels are kept sorted, so nearly every chunk's x~ lie in one
+    segment or two neighbouring ones (inputs::code, found by the last
+    step). On a uniform column such a chunk takes moveInLanes: one loop
+    in eight lanes (GCC vector types) that selects the table entries of
+    [35] by the sign of v and the segment, moves, reflects, and sums the
+    chunk per segment at x^{n+1} and at the next x~ on the guess that
+    these lie in the same segments; the caller adds the lane sums to the
+    run sums. Other chunks take move, whose loops give per-parcel segments
+    and weights for the caller to sum. The loops have no branch and no
+    call; on processors that have them they run in 512-bit vectors
+    (function clones chosen at load time). Segments and weights equal
+    columnMesh's segment and upperWeight to the last bit (the library is
+    built without floating-point contraction), and both paths' sums are
+    those of thetaRunSum and faceRunSum, so that theta summed is what a
     restart recomputes. A graded column uses columnMesh's binary search.
 
 SourceFiles
@@ -83,9 +87,10 @@ public:
         const scalar* accLo;
         const scalar* accHi;
 
-        //- s (N + 1) + k of the chunk's x~ when all its parcels share
-        //  segment k and species s (the last step's nextKey), else -1
-        label key;
+        //- 2 (s (N + 1) + k) + span when the chunk's x~ all lie in
+        //  segments k .. k + span (span 0 or 1) and its parcels are of
+        //  species s (the last step's nextCode), else -1
+        label code;
     };
 
     //- Per-parcel results of a chunk
@@ -102,26 +107,27 @@ public:
         //- Largest |v^{n+1}| so far, in eight lanes (updated)
         scalar* vMax;
 
-        //- s (N + 1) + k of the next x~ when the chunk's parcels all share
-        //  segment k and species s, else -1 (the next step's key)
-        label nextKey;
+        //- inputs::code of the next x~ (the next step's code)
+        label nextCode;
     };
 
-    //- A chunk's sums from moveOneSegment, of parcels of one volume, in
-    //  eight lanes (lane l holds the parcels j = l mod 8, as thetaRunSum
-    //  and faceRunSum sum them)
+    //- A chunk's sums from moveInLanes, of parcels of one volume, per
+    //  segment (lower, upper) in eight lanes (lane l holds the parcels
+    //  j = l mod 8, as thetaRunSum and faceRunSum sum them)
     struct laneSums
     {
-        //- Whether all x^{n+1}, and all next x~, lie in segment k
-        bool newOne, nextOne;
-        label k;
+        //- Whether all x^{n+1}, and all next x~, lie in segments
+        //  k .. k + span
+        bool newFits, nextFits;
+        label k, span;
 
-        //- Sum of the upper weights at x^{n+1} and at the next x~
-        scalar wNew[8], wNext[8];
+        //- Sum of the upper weights at x^{n+1} and at the next x~, and
+        //  the number of parcels in the upper segment
+        scalar wNew[2][8], wNext[2][8], nHiNew[8], nHiNext[8];
 
         //- At the next x~: number of parcels with v > 0, sum of v over
         //  those and over the others
-        scalar nUp[8], vUp[8], vDn[8];
+        scalar nUp[2][8], vUp[2][8], vDn[2][8];
     };
 
 
@@ -160,8 +166,8 @@ private:
             outputs& out
         ) const;
 
-        //- nextKey of a chunk from kNext and the species
-        static label chunkKey
+        //- nextCode of a chunk from kNext and the species
+        static label chunkCode
         (
             const label m,
             const label* kNext,
@@ -191,22 +197,23 @@ public:
             outputs& out
         ) const;
 
-        //- Whether moveOneSegment takes a chunk of m parcels: a uniform
-        //  column, a full chunk whose x~ lie in one segment and species
-        //  (in.key), no stress interpolation
-        bool oneSegment(const label m, const inputs& in) const
+        //- Whether moveInLanes takes a chunk of m parcels: a uniform
+        //  column, a full chunk whose x~ lie in one segment or two
+        //  neighbouring ones and whose parcels are of one species
+        //  (in.code), no stress interpolation
+        bool inLanes(const label m, const inputs& in) const
         {
-            return rdx_ > 0 && m == maxChunk && in.key >= 0 && !in.accLo;
+            return rdx_ > 0 && m == maxChunk && in.code >= 0 && !in.accLo;
         }
 
-        //- move for a chunk that oneSegment takes, in one loop that also
-        //  forms the chunk's sums in lanes, on the guess that x^{n+1}, and
-        //  the next x~, lie in the segment of x~ too. Where a guess fails
-        //  (sums.newOne or nextOne false), the segments and weights are
-        //  in out as move leaves them and the caller sums those. The sums
-        //  equal those of thetaRunSum::add and faceRunSum::add on move's
-        //  outputs to the last bit
-        void moveOneSegment
+        //- move for a chunk that inLanes takes, in one loop of lanes that
+        //  also forms the chunk's sums per segment, on the guess that
+        //  x^{n+1}, and the next x~, lie in the segments of x~ too. Where
+        //  a guess fails (sums.newFits or nextFits false), the segments
+        //  and weights are in out as move leaves them and the caller sums
+        //  those. The sums equal those of thetaRunSum::add and
+        //  faceRunSum::add on move's outputs to the last bit
+        void moveInLanes
         (
             const label p0,
             const label m,

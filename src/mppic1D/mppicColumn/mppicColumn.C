@@ -203,7 +203,7 @@ void Foam::mppic1D::mppicColumn::updateTheta()
 {
     volumeFraction(theta_);
     nextSumsValid_ = false;
-    chunkKeysValid_ = false;
+    chunkCodesValid_ = false;
 }
 
 
@@ -281,7 +281,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
     steps_(0),
     fastestStep_(0),
     chunksMoved_(0),
-    chunksOneLoop_(0),
+    chunksInLanes_(0),
     dt_(0),
     soundSpeedMax_(0),
     alpha_
@@ -370,7 +370,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
 {
     fused_ = false;
     nextSumsValid_ = false;
-    chunkKeysValid_ = false;
+    chunkCodesValid_ = false;
     nextSumsDt_ = 0;
     checkModels();
 

@@ -231,9 +231,9 @@ private:
             scalar fastestStep_;
 
             //- Chunks the fused pass moved, and those it moved in one loop
-            //  (fusedParcelKernel::moveOneSegment): how well sorted the
+            //  (fusedParcelKernel::moveInLanes): how well sorted the
             //  parcels are
-            scalar chunksMoved_, chunksOneLoop_;
+            scalar chunksMoved_, chunksInLanes_;
 
 
         // Work arrays
@@ -302,11 +302,11 @@ private:
             bool nextSumsValid_;
             scalar nextSumsDt_;
 
-            //- Per chunk of parcels, fusedParcelKernel's key of the next
-            //  x~ (-1: more than one segment), valid while the parcels keep
-            //  their order
-            labelList chunkKeys_;
-            bool chunkKeysValid_;
+            //- Per chunk of parcels, fusedParcelKernel's code of the next
+            //  x~ (its segments and species; -1: more than two segments or
+            //  species), valid while the parcels keep their order
+            labelList chunkCodes_;
+            bool chunkCodesValid_;
 
             //- Per species and padded cell: 1/(1 + dt D), D/(1 + dt D) and
             //  dt D/(1 + dt D)

@@ -36,6 +36,7 @@ Description
 #include "fusedParcelKernel.H"
 #include "thetaRunSum.H"
 #include "faceRunSum.H"
+#include "scalarLanes.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -46,7 +47,7 @@ void Foam::mppic1D::mppicColumn::selectParcelPass()
     fused_ = false;
     perParcelNumber_ = false;
     nextSumsValid_ = false;
-    chunkKeysValid_ = false;
+    chunkCodesValid_ = false;
     speciesRadius_.setSize(nS);
     speciesVolume_.setSize(nS);
 
@@ -203,8 +204,8 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
         -1
     };
     const label nChunks = (n + chunkSize - 1)/chunkSize;
-    const bool keysKnown = Move && chunkKeysValid_;
-    chunkKeys_.setSize(nChunks);
+    const bool codesKnown = Move && chunkCodesValid_;
+    chunkCodes_.setSize(nChunks);
     label kNew[chunkSize], kNext[chunkSize];
     scalar wNew[chunkSize], wNext[chunkSize], vol[chunkSize];
     scalar vMax[8] = {0, 0, 0, 0, 0, 0, 0, 0};
@@ -226,36 +227,60 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
         const label chunk = p0/chunkSize;
         if (Move)
         {
-            in.key = keysKnown ? chunkKeys_[chunk] : -1;
+            in.code = codesKnown ? chunkCodes_[chunk] : -1;
 
-            // The usual chunk, of one segment and species: one loop
-            if (!PerParcelNumber && kernel.oneSegment(m, in))
+            // The usual chunk, in one segment or two and of one species:
+            // one loop
+            if (!PerParcelNumber && kernel.inLanes(m, in))
             {
-                const label sp = MultiSpecies ? in.key/(N + 1) : 0;
+                const label sp = MultiSpecies ? (in.code >> 1)/(N + 1) : 0;
+                const scalar volSp = volS[sp];
                 fusedParcelKernel::laneSums sums;
-                kernel.moveOneSegment(p0, m, x, v, in, out, sums);
-                chunkKeys_[chunk] = out.nextKey;
-                ++chunksOneLoop_;
-                if (MultiSpecies && !(sums.newOne && sums.nextOne))
+                kernel.moveInLanes(p0, m, x, v, in, out, sums);
+                chunkCodes_[chunk] = out.nextCode;
+                ++chunksInLanes_;
+                if (MultiSpecies && !(sums.newFits && sums.nextFits))
                 {
-                    std::fill(vol, vol + m, volS[sp]);
+                    std::fill(vol, vol + m, volSp);
                 }
-                if (sums.newOne)
+
+                // Per segment with parcels, lower first (as the run sums)
+                const label k0 = sums.k, k1 = sums.k + sums.span;
+                if (sums.newFits)
                 {
-                    thetaNew.addLanes(sums.k, m, volS[sp], sums.wNew);
+                    const scalar nHi = laneTotal(sums.nHiNew);
+                    if (m > nHi)
+                    {
+                        thetaNew.addLanes(k0, m - nHi, volSp, sums.wNew[0]);
+                    }
+                    if (nHi > 0)
+                    {
+                        thetaNew.addLanes(k1, nHi, volSp, sums.wNew[1]);
+                    }
                 }
                 else
                 {
                     thetaNew.add(m, kNew, wNew, vol);
                 }
-                if (sums.nextOne)
+                if (sums.nextFits)
                 {
-                    thetaNext.addLanes(sums.k, m, volS[sp], sums.wNext);
-                    faceNext.addLanes
-                    (
-                        sums.k*nS + sp, m, volS[sp], sums.nUp, sums.vUp,
-                        sums.vDn
-                    );
+                    const scalar nHi = laneTotal(sums.nHiNext);
+                    for (label r = 0; r < 2; ++r)
+                    {
+                        const scalar nr = r ? nHi : m - nHi;
+                        if (nr > 0)
+                        {
+                            thetaNext.addLanes
+                            (
+                                r ? k1 : k0, nr, volSp, sums.wNext[r]
+                            );
+                            faceNext.addLanes
+                            (
+                                (r ? k1 : k0)*nS + sp, nr, volSp,
+                                sums.nUp[r], sums.vUp[r], sums.vDn[r]
+                            );
+                        }
+                    }
                 }
                 else
                 {
@@ -274,7 +299,7 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
         {
             kernel.locateNext(p0, m, x, v, MultiSpecies ? id : nullptr, dt, out);
         }
-        chunkKeys_[chunk] = out.nextKey;
+        chunkCodes_[chunk] = out.nextCode;
 
         // Parcel volumes as parcelArrays::volume evaluates them
         if (MultiSpecies || PerParcelNumber)
@@ -303,7 +328,7 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
     thetaNext.finish();
     faceNext.finish();
     nextSumsValid_ = true;
-    chunkKeysValid_ = true;
+    chunkCodesValid_ = true;
     nextSumsDt_ = dt;
 
     if (!Move) return;
@@ -318,7 +343,7 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
         // processor are formed again there, in its order
         volumeFraction(theta_);
         nextSumsValid_ = false;
-        chunkKeysValid_ = false;
+        chunkCodesValid_ = false;
         return;
     }
     sumOverProcessors(padTheta_);

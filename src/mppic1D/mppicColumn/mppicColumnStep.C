@@ -714,7 +714,7 @@ void Foam::mppic1D::mppicColumn::reportTiming() const
     if (moved > 0)
     {
         Info<< "    fused pass: "
-            << 100*returnReduce(chunksOneLoop_, sumOp<scalar>())/moved
+            << 100*returnReduce(chunksInLanes_, sumOp<scalar>())/moved
             << "% of " << moved << " chunk moves in one loop" << nl;
     }
     Info<< endl;
@@ -779,7 +779,7 @@ void Foam::mppic1D::mppicColumn::evolve()
         labelList key;
         sortKeys(key);
         parcels_.sort(key, (N + 1)*species_.size());
-        chunkKeysValid_ = false;
+        chunkCodesValid_ = false;
     }
 
     gridStateAtN();
