@@ -358,6 +358,14 @@ private:
         //  false when none did (anywhere)
         bool transferParcels();
 
+        //- Whether this step sends parcels to the owners of their cells:
+        //  in parallel, at the steps that write (the sums are over all
+        //  processors, so between writes a parcel may stay where it is)
+        bool transferDue() const
+        {
+            return Pstream::parRun() && column_.mesh().time().writeTime();
+        }
+
         //- theta [23] of positions x (all parcels) into theta
         void volumeFraction(scalarField& theta) const;
 

@@ -337,7 +337,7 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
     maxParcelSpeed_ =
         returnReduce(*std::max_element(vMax, vMax + 8), maxOp<scalar>());
 
-    if (Pstream::parRun() && transferParcels())
+    if (transferDue() && transferParcels())
     {
         // As moveParcels; the sums of the parcels that moved to another
         // processor are formed again there, in its order

@@ -14,11 +14,18 @@ License
     option) any later version. See <http://www.gnu.org/licenses/>.
 
 Description
-    Parallel runs of mppicColumn: each processor holds the parcels in its
-    cells and the whole (small) column grid. Parcel sums are added over the
-    processors, every processor solves the same grid system, and parcels
-    that move into another processor's cells are sent to it. The results
-    do not depend on the decomposition except through the order of the
+    Parallel runs of mppicColumn: each processor holds parcels and the
+    whole (small) column grid. Parcel sums are added over the processors
+    and every processor solves the same grid system, so a parcel may be
+    held by any processor. At each write, parcels that moved into another
+    processor's cells are sent to it, and theta and the sums are counted
+    again from the parcels as they are then held: the written times are
+    decomposed as decomposePar decomposes (reconstructPar, restarts), and a
+    restart continues bit for bit. Between writes no parcel moves between
+    processors: that saves a scan of the parcels and two passes over them
+    at every step (a sedimenting column crosses the processor boundaries
+    at nearly every step) and keeps the parcels balanced. The results do
+    not depend on the decomposition except through the order of the
     floating-point sums (round-off).
 
 \*---------------------------------------------------------------------------*/

@@ -625,7 +625,7 @@ void Foam::mppic1D::mppicColumn::moveParcels(const scalar dt)
 
     maxParcelSpeed_ = returnReduce(vMax, maxOp<scalar>());
 
-    if (Pstream::parRun() && transferParcels())
+    if (transferDue() && transferParcels())
     {
         // theta^{n+1} from the parcels each processor holds after the
         // transfer, in their order: what a restart recomputes
