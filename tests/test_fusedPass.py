@@ -8,7 +8,10 @@ two-pass scheme (sums, then move; fusedParcelPass false), case by case:
   and granular sedimentation and binary separation with 100 times the
   parcels (about 2000 a cell: nearly every chunk lies in one segment or
   two and takes the kernel's one-loop path, whose share in the log is
-  bounded below), each run 1 s both ways: theta,
+  bounded below), and that slab in free fall onto the wall (no drag or
+  stress, 200 cells, to 0.34 s: parcels cross the wall from interior
+  segments within a step), each run 1 s (the free fall 0.34 s) both ways:
+  theta,
   gas mass per volume and parcel positions agree to round-off amplified over the steps (tolerance 1e-9
   relative; the terms of the face sums are grouped differently, nothing
   else differs);
@@ -106,12 +109,34 @@ def dense(case, factor=100):
         f.write(text)
 
 
+def free_fall_dense(case):
+    """No drag or stress, 100 times the parcels, 200 cells, to 0.34 s: the slab
+    lands on the wall at 2.6 m/s, 5 mm a step against 2.5 mm from the
+    wall to the first centre, so parcels of chunks in interior segments
+    cross the wall within a step (the one-loop path away from the walls
+    must find them and reflect them as moveReflect does)."""
+    dense(case)
+    cp = os.path.join(case, "constant", "cloudProperties")
+    with open(cp) as f:
+        text = f.read()
+    text = re.sub(r"(?ms)^drag\s*\{.*?^\}", "drag\n{\n    type none;\n}", text)
+    text = re.sub(r"(?ms)^solidsStress\s*\{.*?^\}",
+                  "solidsStress\n{\n    type none;\n}", text)
+    with open(cp, "w") as f:
+        f.write(text)
+    set_entry(os.path.join(case, "system", "controlDict"), "deltaT", 2e-3)
+    set_entry(os.path.join(case, "system", "controlDict"), "endTime", 0.34)
+    set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", 0.34)
+    set_entry(os.path.join(case, "system", "blockMeshDict"), "nCells", 200)
+
+
 def one_loop_share(out):
     m = re.search(r"fused pass: ([\d.e+-]+)% of", out)
     return float(m.group(1)) if m else 0.0
 
 
-def compare(tutorial, label, edit=None, expect="fused", one_loop=None):
+def compare(tutorial, label, edit=None, expect="fused", one_loop=None,
+            end=END):
     cases = {}
     for fused in (False, True):
         case = prepare(tutorial, "%s_%s" % (label, "fused" if fused else "two"),
@@ -131,11 +156,11 @@ def compare(tutorial, label, edit=None, expect="fused", one_loop=None):
     a, b = cases[False], cases[True]
     worst = 0.0
     for field in ("alpha.particles", "alphaRho.air"):
-        fa = foamio.read_field(os.path.join(a, foamio.time_dir(a, END), field))
-        fb = foamio.read_field(os.path.join(b, foamio.time_dir(b, END), field))
+        fa = foamio.read_field(os.path.join(a, foamio.time_dir(a, end), field))
+        fb = foamio.read_field(os.path.join(b, foamio.time_dir(b, end), field))
         scale = max(np.max(np.abs(fa)), 1e-300)
         worst = max(worst, float(np.max(np.abs(fa - fb)))/scale)
-    pa, pb = foamio.parcels(a, END), foamio.parcels(b, END)
+    pa, pb = foamio.parcels(a, end), foamio.parcels(b, end)
     same_parcels = (len(pa["axialPosition"]) == len(pb["axialPosition"])
                     and np.array_equal(np.sort(pa["nParticle"]),
                                        np.sort(pb["nParticle"])))
@@ -168,6 +193,8 @@ def main():
     compare("granularSedimentation", "granularDense", edit=dense,
             one_loop=90)
     compare("binarySeparation", "binaryDense", edit=dense, one_loop=50)
+    compare("granularSedimentation", "freeFallDense", edit=free_fall_dense,
+            one_loop=50, end=0.34)
     compare("granularSedimentation", "twoSets", edit=two_sets,
             expect="fused (one pass a step; drag per species and cell, "
                    "nParticle per parcel")

@@ -66,7 +66,9 @@ int main(int argc, char *argv[])
 
     while (runTime.loop())
     {
-        Info<< "Time = " << runTime.timeName() << nl << endl;
+        // One flush a step (printExecutionTime's): a write to the log
+        // costs a system call
+        Info<< "Time = " << runTime.timeName() << nl << nl;
 
         column.evolve();
         column.updateFields();

@@ -233,8 +233,12 @@ using Foam::mppic1D::scalarLanes;
 // of segment k0 is s - (k0 - 1) (columnMesh::uniformSegment and
 // uniformWeight); the range of s tells whether the guess held. Each
 // operation is one that moveUniformLoop, columnMesh and the run sums
-// perform, so the results are theirs to the last bit
-template<bool Span>
+// perform, so the results are theirs to the last bit. Without Walls (a
+// chunk of one segment away from the walls) nothing is reflected: the
+// range of x^{n+1} and of the next x~ tells whether something should
+// have been (range[2], range[3]), and then the caller reflects and sums
+// the chunk again
+template<bool Span, bool Walls>
 __attribute__((always_inline)) inline void moveInLanesLoop
 (
     const label m,
@@ -250,10 +254,11 @@ __attribute__((always_inline)) inline void moveInLanesLoop
     const scalar* __restrict__ A,
     const label k0,
     scalar* __restrict__ vMax,
-    scalar sRange[2][2],
+    scalar sRange[4][2],
     scalar* __restrict__ sums
 )
 {
+    static_assert(Walls || !Span, "two segments are moved with the walls");
     const scalarLanes zero = {0, 0, 0, 0, 0, 0, 0, 0};
     const scalarLanes lo8 = zero + lo, hi8 = zero + hi;
     const scalarLanes lo2 = zero + 2*lo, hi2 = zero + 2*hi;
@@ -275,6 +280,7 @@ __attribute__((always_inline)) inline void moveInLanesLoop
     scalarLanes vDn[2] = {zero, zero}, nHi[2] = {zero, zero};
     scalarLanes sMin = zero + Foam::GREAT, sMax = zero - Foam::GREAT;
     scalarLanes s2Min = sMin, s2Max = sMax;
+    scalarLanes xMin = sMin, xMax = sMax, yMin = sMin, yMax = sMax;
 
     for (label j = 0; j < m; j += 8)
     {
@@ -298,13 +304,21 @@ __attribute__((always_inline)) inline void moveInLanesLoop
         }
         scalarLanes vp = b*vv + a;
         scalarLanes xp = xv + vp*dt8;
-        const auto below = xp < lo8;
-        xp = below ? lo2 - xp : xp;
-        vp = below ? me8*vp : vp;
-        const auto above = xp > hi8;
-        xp = above ? hi2 - xp : xp;
-        vp = above ? me8*vp : vp;
-        xp = xp < lo8 ? lo8 : xp;
+        if (Walls)
+        {
+            const auto below = xp < lo8;
+            xp = below ? lo2 - xp : xp;
+            vp = below ? me8*vp : vp;
+            const auto above = xp > hi8;
+            xp = above ? hi2 - xp : xp;
+            vp = above ? me8*vp : vp;
+            xp = xp < lo8 ? lo8 : xp;
+        }
+        else
+        {
+            xMin = xp < xMin ? xp : xMin;
+            xMax = xp > xMax ? xp : xMax;
+        }
         std::memcpy(x + j, &xp, sizeof(xp));
         std::memcpy(v + j, &vp, sizeof(vp));
         const scalarLanes av = vp < 0 ? -vp : vp;
@@ -328,9 +342,17 @@ __attribute__((always_inline)) inline void moveInLanesLoop
 
         // Weight, sign and velocity at the next x~ (reflected)
         scalarLanes y = xp + vp*dt8;
-        y = y < lo8 ? lo2 - y : y;
-        y = y > hi8 ? hi2 - y : y;
-        y = y < lo8 ? lo8 : y;
+        if (Walls)
+        {
+            y = y < lo8 ? lo2 - y : y;
+            y = y > hi8 ? hi2 - y : y;
+            y = y < lo8 ? lo8 : y;
+        }
+        else
+        {
+            yMin = y < yMin ? y : yMin;
+            yMax = y > yMax ? y : yMax;
+        }
         const scalarLanes s2 = (y - xc8)*rdx8;
         s2Min = s2 < s2Min ? s2 : s2Min;
         s2Max = s2 > s2Max ? s2 : s2Max;
@@ -363,8 +385,14 @@ __attribute__((always_inline)) inline void moveInLanesLoop
     std::memcpy(vMax, &vm, sizeof(vm));
     sRange[0][0] = sRange[0][1] = sMin[0];
     sRange[1][0] = sRange[1][1] = s2Min[0];
+    sRange[2][0] = sRange[2][1] = xMin[0];
+    sRange[3][0] = sRange[3][1] = yMin[0];
     for (int l = 0; l < 8; ++l)
     {
+        sRange[2][0] = xMin[l] < sRange[2][0] ? xMin[l] : sRange[2][0];
+        sRange[2][1] = xMax[l] > sRange[2][1] ? xMax[l] : sRange[2][1];
+        sRange[3][0] = yMin[l] < sRange[3][0] ? yMin[l] : sRange[3][0];
+        sRange[3][1] = yMax[l] > sRange[3][1] ? yMax[l] : sRange[3][1];
         sRange[0][0] = sMin[l] < sRange[0][0] ? sMin[l] : sRange[0][0];
         sRange[0][1] = sMax[l] > sRange[0][1] ? sMax[l] : sRange[0][1];
         sRange[1][0] = s2Min[l] < sRange[1][0] ? s2Min[l] : sRange[1][0];
@@ -444,23 +472,50 @@ void Foam::mppic1D::fusedParcelKernel::moveInLanes
     const label key = in.code >> 1, span = in.code & 1;
     const label k0 = key % (N + 1);
     const label c0 = 2*key;
-    scalar sRange[2][2];
+    scalar sRange[4][2];
     scalar lanes[12][8];
-    if (span)
-    {
-        moveInLanesLoop<true>
-        (
-            m, x + p0, v + p0, lo_, hi_, xc0_, rdx_, in.dt, in.e,
-            in.B + c0, in.A + c0, k0, out.vMax, sRange, &lanes[0][0]
+    scalar vMax0[8];
+    std::memcpy(vMax0, out.vMax, sizeof(vMax0));
+    const bool walls = span || k0 == 0 || k0 == N;
+
+    #define callMoveInLanesLoop(Span, Walls)                                 \
+        moveInLanesLoop<Span, Walls>                                         \
+        (                                                                    \
+            m, x + p0, v + p0, lo_, hi_, xc0_, rdx_, in.dt, in.e,            \
+            in.B + c0, in.A + c0, k0, out.vMax, sRange, &lanes[0][0]         \
+        )
+
+    if (span) callMoveInLanesLoop(true, true);
+    else if (walls) callMoveInLanesLoop(false, true);
+    else callMoveInLanesLoop(false, false);
+
+    #undef callMoveInLanesLoop
+
+    // Away from the walls something should have been reflected: reflect
+    // now (as moveReflect), and the sums follow per parcel
+    const bool reflect =
+        !walls
+     && (
+            sRange[2][0] < lo_ || sRange[2][1] > hi_
+         || sRange[3][0] < lo_ || sRange[3][1] > hi_
         );
-    }
-    else
+    if (reflect)
     {
-        moveInLanesLoop<false>
-        (
-            m, x + p0, v + p0, lo_, hi_, xc0_, rdx_, in.dt, in.e,
-            in.B + c0, in.A + c0, k0, out.vMax, sRange, &lanes[0][0]
-        );
+        std::memcpy(out.vMax, vMax0, sizeof(vMax0));
+        for (label j = 0; j < m; ++j)
+        {
+            scalar& xp = x[p0 + j];
+            scalar& vp = v[p0 + j];
+            const bool below = xp < lo_;
+            xp = below ? 2*lo_ - xp : xp;
+            vp = below ? -in.e*vp : vp;
+            const bool above = xp > hi_;
+            xp = above ? 2*hi_ - xp : xp;
+            vp = above ? -in.e*vp : vp;
+            xp = xp < lo_ ? lo_ : xp;
+            const scalar av = vp < 0 ? -vp : vp;
+            out.vMax[0] = av > out.vMax[0] ? av : out.vMax[0];
+        }
     }
 
     // Segments k0 .. k0 + span hold s in [k0 - 1, k0 + span), where
@@ -484,8 +539,8 @@ void Foam::mppic1D::fusedParcelKernel::moveInLanes
 
     sums.k = k0;
     sums.span = span;
-    sums.newFits = fits(sRange[0]);
-    sums.nextFits = fits(sRange[1]);
+    sums.newFits = !reflect && fits(sRange[0]);
+    sums.nextFits = !reflect && fits(sRange[1]);
     weights(lanes[0], lanes[1], lanes[2], sums.wNew);
     weights(lanes[3], lanes[4], lanes[5], sums.wNext);
     std::memcpy(sums.nHiNew, lanes[2], sizeof(sums.nHiNew));

@@ -141,11 +141,39 @@ bool Foam::mppic1D::mppicColumn::sorted() const
     // in a hundred chunks the sort would cost more than it saves
     const label n = parcels_.size();
     label last = 0, descents = 0;
-    for (label p = 0; p < n; ++p)
+    if (!column_.uniform())
     {
-        const label key = sortKey(p);
-        descents += key < last;
-        last = key;
+        for (label p = 0; p < n; ++p)
+        {
+            const label key = sortKey(p);
+            descents += key < last;
+            last = key;
+        }
+        return descents <= n/(100*chunkSize);
+    }
+
+    // Uniform column: sortKey chunk by chunk in loops without branches
+    // (vectorised)
+    const scalar* __restrict__ x = parcels_.x().cdata();
+    const label* __restrict__ id = parcels_.typeId().cdata();
+    const label N = column_.nCells(), nS = species_.size();
+    const scalar xc0 = column_.xc()[0], rdx = column_.rdx();
+    label key[chunkSize + 1];
+    key[0] = 0;
+    for (label p0 = 0; p0 < n; p0 += chunkSize)
+    {
+        const label m = min(label(chunkSize), n - p0);
+        for (label j = 0; j < m; ++j)
+        {
+            key[j + 1] =
+                columnMesh::uniformSegment((x[p0 + j] - xc0)*rdx, N)*nS
+              + (nS > 1 ? id[p0 + j] : 0);
+        }
+        for (label j = 0; j < m; ++j)
+        {
+            descents += key[j + 1] < key[j];
+        }
+        key[0] = key[m];
     }
     return descents <= n/(100*chunkSize);
 }

@@ -834,7 +834,7 @@ void Foam::mppic1D::mppicColumn::evolve()
         << " max: " << max(theta_) << nl
         << "blockThomas:  Solving for (alphaRho.air alpha." << cloudName_
         << "), Initial residual = 1, Final residual = " << residual_
-        << ", No Iterations 1" << endl;
+        << ", No Iterations 1" << nl;
 }
 
 
