@@ -282,6 +282,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
     fastestStep_(0),
     chunksMoved_(0),
     chunksInLanes_(0),
+    timing_(false),
     dt_(0),
     soundSpeedMax_(0),
     alpha_

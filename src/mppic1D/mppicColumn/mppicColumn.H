@@ -235,6 +235,9 @@ private:
             //  parcels are
             scalar chunksMoved_, chunksInLanes_;
 
+            //- Whether the timers run (from the second step of a run)
+            bool timing_;
+
 
         // Work arrays
 
@@ -357,6 +360,9 @@ private:
         //- Send parcels that left this processor's cells to their owners;
         //  false when none did (anywhere)
         bool transferParcels();
+
+        //- Log a step: Courant numbers, volume fraction range, grid solve
+        void logStep(const scalar dt) const;
 
         //- Whether this step sends parcels to the owners of their cells:
         //  in parallel, at the steps that write (the sums are over all

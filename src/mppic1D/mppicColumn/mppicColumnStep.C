@@ -699,7 +699,8 @@ void Foam::mppic1D::mppicColumn::reportTiming() const
     const scalar ps = returnReduce(parcelSteps_, sumOp<scalar>());
     const scalar tParcels =
         returnReduce(timeSums_ + timeMove_, maxOp<scalar>());
-    Info<< "Timing over " << steps_ << " steps of " << ps/steps_
+    Info<< "Timing over " << steps_ << " steps (all but the first) of "
+        << ps/steps_
         << " parcels:" << nl
         << "    parcel work " << 1e9*tParcels/max(ps, 1.0)
         << " ns per parcel-step (sums " << 1e9*timeSums_/max(ps, 1.0)
@@ -804,6 +805,17 @@ void Foam::mppic1D::mppicColumn::evolve()
         moveParcels(dt);
     }
     const clock::time_point t3 = clock::now();
+
+    // The first step of a run is not timed: it waits at its first
+    // reduction for every processor to finish starting, and it locates
+    // the parcels once more (the fused pass's first sums)
+    if (!timing_)
+    {
+        timing_ = true;
+        checkFinite();
+        logStep(dt);
+        return;
+    }
     timeSums_ += seconds(t0, t1);
     timeGrid_ += seconds(t1, t2);
     timeMove_ += seconds(t2, t3);
@@ -816,8 +828,14 @@ void Foam::mppic1D::mppicColumn::evolve()
     parcelSteps_ += nParcels;
     ++steps_;
     checkFinite();
+    logStep(dt);
+}
 
-    // Log: Courant numbers, volume fraction range, grid solve
+
+void Foam::mppic1D::mppicColumn::logStep(const scalar dt) const
+{
+    // Courant numbers, volume fraction range, grid solve
+    const label N = column_.nCells();
     const scalar dxMin = min(column_.dx());
     scalar CoGas = 0, CoAc = soundSpeedMax_;
     if (gas_->active())
