@@ -85,10 +85,8 @@ void Foam::mppic1D::faceRunSum::add
         for (; j + 8 <= m; j += 8)
         {
             scalarLanes ul;
-            labelLanes kl;
             std::memcpy(&ul, v + j, sizeof(scalarLanes));
-            std::memcpy(&kl, k + j, sizeof(labelLanes));
-            const auto upper = __builtin_convertvector(kl, scalarLanes) > k0;
+            const auto upper = segmentLanes(k + j) > k0;
             const scalarLanes n = ul > 0 ? one : zero;
             const scalarLanes vu = ul > 0 ? ul : zero;
             const scalarLanes vd = ul > 0 ? zero : ul;

@@ -56,6 +56,15 @@ inline scalar laneTotal(const scalar* l)
     return ((l[0] + l[1]) + (l[2] + l[3])) + ((l[4] + l[5]) + (l[6] + l[7]));
 }
 
+//- Lanes of eight parcels' segments k[0..7], as scalars
+inline scalarLanes segmentLanes(const label* __restrict__ k)
+{
+    labelLanes kl;
+    std::memcpy(&kl, k, sizeof(labelLanes));
+    return __builtin_convertvector(kl, scalarLanes);
+}
+
+
 //- Whether the m volumes are one (equal bits; integer or-reduction)
 inline bool sameVolume(const label m, const scalar* __restrict__ vol)
 {

@@ -72,10 +72,8 @@ void Foam::mppic1D::thetaRunSum::add
         for (; j + 8 <= m; j += 8)
         {
             scalarLanes wl;
-            labelLanes kl;
             std::memcpy(&wl, w + j, sizeof(scalarLanes));
-            std::memcpy(&kl, k + j, sizeof(labelLanes));
-            const auto upper = __builtin_convertvector(kl, scalarLanes) > k0;
+            const auto upper = segmentLanes(k + j) > k0;
             wLo += upper ? zero : wl;
             wHi += upper ? wl : zero;
             nHi += upper ? one : zero;
