@@ -234,10 +234,10 @@ using Foam::mppic1D::scalarLanes;
 // uniformWeight); the range of s tells whether the guess held. Each
 // operation is one that moveUniformLoop, columnMesh and the run sums
 // perform, so the results are theirs to the last bit. Without Walls (a
-// chunk of one segment away from the walls) nothing is reflected: the
-// range of x^{n+1} and of the next x~ tells whether something should
-// have been (range[2], range[3]), and then the caller reflects and sums
-// the chunk again
+// chunk of one segment away from the walls) nothing is reflected: where
+// x^{n+1} lies in the segment, nothing had to be, and the next x~ lies in
+// it only if it needed no reflection either; otherwise the caller
+// reflects the chunk and sums it again
 template<bool Span, bool Walls>
 __attribute__((always_inline)) inline void moveInLanesLoop
 (
@@ -254,7 +254,7 @@ __attribute__((always_inline)) inline void moveInLanesLoop
     const scalar* __restrict__ A,
     const label k0,
     scalar* __restrict__ vMax,
-    scalar sRange[4][2],
+    scalar sRange[2][2],
     scalar* __restrict__ sums
 )
 {
@@ -280,7 +280,6 @@ __attribute__((always_inline)) inline void moveInLanesLoop
     scalarLanes vDn[2] = {zero, zero}, nHi[2] = {zero, zero};
     scalarLanes sMin = zero + Foam::GREAT, sMax = zero - Foam::GREAT;
     scalarLanes s2Min = sMin, s2Max = sMax;
-    scalarLanes xMin = sMin, xMax = sMax, yMin = sMin, yMax = sMax;
 
     for (label j = 0; j < m; j += 8)
     {
@@ -314,11 +313,6 @@ __attribute__((always_inline)) inline void moveInLanesLoop
             vp = above ? me8*vp : vp;
             xp = xp < lo8 ? lo8 : xp;
         }
-        else
-        {
-            xMin = xp < xMin ? xp : xMin;
-            xMax = xp > xMax ? xp : xMax;
-        }
         std::memcpy(x + j, &xp, sizeof(xp));
         std::memcpy(v + j, &vp, sizeof(vp));
         const scalarLanes av = vp < 0 ? -vp : vp;
@@ -347,11 +341,6 @@ __attribute__((always_inline)) inline void moveInLanesLoop
             y = y < lo8 ? lo2 - y : y;
             y = y > hi8 ? hi2 - y : y;
             y = y < lo8 ? lo8 : y;
-        }
-        else
-        {
-            yMin = y < yMin ? y : yMin;
-            yMax = y > yMax ? y : yMax;
         }
         const scalarLanes s2 = (y - xc8)*rdx8;
         s2Min = s2 < s2Min ? s2 : s2Min;
@@ -385,14 +374,8 @@ __attribute__((always_inline)) inline void moveInLanesLoop
     std::memcpy(vMax, &vm, sizeof(vm));
     sRange[0][0] = sRange[0][1] = sMin[0];
     sRange[1][0] = sRange[1][1] = s2Min[0];
-    sRange[2][0] = sRange[2][1] = xMin[0];
-    sRange[3][0] = sRange[3][1] = yMin[0];
     for (int l = 0; l < 8; ++l)
     {
-        sRange[2][0] = xMin[l] < sRange[2][0] ? xMin[l] : sRange[2][0];
-        sRange[2][1] = xMax[l] > sRange[2][1] ? xMax[l] : sRange[2][1];
-        sRange[3][0] = yMin[l] < sRange[3][0] ? yMin[l] : sRange[3][0];
-        sRange[3][1] = yMax[l] > sRange[3][1] ? yMax[l] : sRange[3][1];
         sRange[0][0] = sMin[l] < sRange[0][0] ? sMin[l] : sRange[0][0];
         sRange[0][1] = sMax[l] > sRange[0][1] ? sMax[l] : sRange[0][1];
         sRange[1][0] = s2Min[l] < sRange[1][0] ? s2Min[l] : sRange[1][0];
@@ -472,7 +455,7 @@ void Foam::mppic1D::fusedParcelKernel::moveInLanes
     const label key = in.code >> 1, span = in.code & 1;
     const label k0 = key % (N + 1);
     const label c0 = 2*key;
-    scalar sRange[4][2];
+    scalar sRange[2][2];
     scalar lanes[12][8];
     scalar vMax0[8];
     std::memcpy(vMax0, out.vMax, sizeof(vMax0));
@@ -491,14 +474,20 @@ void Foam::mppic1D::fusedParcelKernel::moveInLanes
 
     #undef callMoveInLanesLoop
 
-    // Away from the walls something should have been reflected: reflect
-    // now (as moveReflect), and the sums follow per parcel
-    const bool reflect =
-        !walls
-     && (
-            sRange[2][0] < lo_ || sRange[2][1] > hi_
-         || sRange[3][0] < lo_ || sRange[3][1] > hi_
-        );
+    // Segments k0 .. k0 + span hold s in [k0 - 1, k0 + span), where
+    // segment 0 holds all s < 0 and segment N all s >= N - 1
+    // (columnMesh::uniformSegment); in those two the weight is the
+    // constant 1 or 0
+    const label kHi = k0 + span;
+    auto fits = [k0, kHi, N](const scalar* r)
+    {
+        return (k0 == 0 || r[0] >= scalar(k0 - 1)) && (kHi == N || r[1] < kHi);
+    };
+
+    // Away from the walls, x^{n+1} outside the segment may have needed a
+    // reflection: reflect now (as moveReflect), and the sums follow per
+    // parcel. (In the segment it lies at least half a cell from a wall.)
+    const bool reflect = !walls && !fits(sRange[0]);
     if (reflect)
     {
         std::memcpy(out.vMax, vMax0, sizeof(vMax0));
@@ -518,15 +507,6 @@ void Foam::mppic1D::fusedParcelKernel::moveInLanes
         }
     }
 
-    // Segments k0 .. k0 + span hold s in [k0 - 1, k0 + span), where
-    // segment 0 holds all s < 0 and segment N all s >= N - 1
-    // (columnMesh::uniformSegment); in those two the weight is the
-    // constant 1 or 0
-    const label kHi = k0 + span;
-    auto fits = [k0, kHi, N](const scalar* r)
-    {
-        return (k0 == 0 || r[0] >= scalar(k0 - 1)) && (kHi == N || r[1] < kHi);
-    };
     auto weights = [&](const scalar* wLo, const scalar* wHi, const scalar* nHi,
         scalar w[2][8])
     {
