@@ -361,12 +361,15 @@ def main():
     # -- cost: more parcels, two run lengths --------------------------------
     # Marginal cost from two run lengths per solver (more steps for
     # mppicDenseFoam, whose runs are otherwise too short to time); full mode
-    # takes the faster of two repetitions of each run.
+    # takes the fastest of five (mppicDenseFoam) or two (MPPICFoam)
+    # repetitions of each run.
     print("== cost", flush=True)
     factor = 20 if quick else 100
     steps = {"ours": (200, 2200) if quick else (200, 2000),
              "MPPICFoam": (20, 120) if quick else (50, 250)}
-    repeats = 1 if quick else 2
+    # mppicDenseFoam's runs differ by tens of ms, near its start-up
+    # jitter: the fastest of five
+    repeats = {"ours": 1 if quick else 5, "MPPICFoam": 1 if quick else 2}
     cost = []
     for prob in (SLUG, GRAN):
         N = prob["nParcels"]*factor
@@ -382,7 +385,7 @@ def main():
                     case = mppic_case(prob, name, nParcels=N,
                                       endTime=n*prob["dt"], noOutput=True)
                 app = "mppicDenseFoam" if solver == "ours" else "MPPICFoam"
-                t[n] = min((timed(case, app) for _ in range(repeats)),
+                t[n] = min((timed(case, app) for _ in range(repeats[solver])),
                            key=lambda wc: wc[1])
                 if solver == "ours" and n == n2:
                     with open(os.path.join(case, "log.mppicDenseFoam")) as f:
@@ -509,7 +512,7 @@ def report(quick, acc, runs, bed, cost, total, refs):
               "| problem | solver | cells | parcels | steps n1, n2 | wall n1, n2 [s] | CPU n1, n2 [s] | ns/parcel-step (wall) | ns/parcel-step (CPU) | own timer, parcel work [ns] |",
               "|---|---|---|---|---|---|---|---|---|---|"]
     for r in cost:
-        lines.append("| %s | %s | %d | %d | %d, %d | %.2f, %.2f | %.2f, %.2f | %.0f | %.0f | %s |" % (
+        lines.append("| %s | %s | %d | %d | %d, %d | %.3f, %.3f | %.3f, %.3f | %.3g | %.3g | %s |" % (
             r["problem"], r["solver"], r["cells"], r["parcels"], r["steps"][0],
             r["steps"][1], r["wallTimes"][0], r["wallTimes"][1], r["cpuTimes"][0],
             r["cpuTimes"][1], r["nsPerParcelStepWall"], r["nsPerParcelStepCpu"],
