@@ -37,7 +37,27 @@ inline scalar reflected(scalar y, const scalar lo, const scalar hi)
 }
 
 
-// [19] with the new velocity vp, reflected as columnMesh::reflect
+// A moved parcel (xp, vp) reflected as columnMesh::reflect, as selects
+inline void reflectMoved
+(
+    const scalar e,
+    const scalar lo,
+    const scalar hi,
+    scalar& xp,
+    scalar& vp
+)
+{
+    const bool below = xp < lo;
+    xp = below ? 2*lo - xp : xp;
+    vp = below ? -e*vp : vp;
+    const bool above = xp > hi;
+    xp = above ? 2*hi - xp : xp;
+    vp = above ? -e*vp : vp;
+    xp = xp < lo ? lo : xp;
+}
+
+
+// [19] with the new velocity vp, reflected
 inline void moveReflect
 (
     scalar vp,
@@ -50,14 +70,38 @@ inline void moveReflect
 )
 {
     scalar xp = x + vp*dt;
-    const bool below = xp < lo;
-    xp = below ? 2*lo - xp : xp;
-    vp = below ? -e*vp : vp;
-    const bool above = xp > hi;
-    xp = above ? 2*hi - xp : xp;
-    vp = above ? -e*vp : vp;
-    x = xp < lo ? lo : xp;
+    reflectMoved(e, lo, hi, xp, vp);
+    x = xp;
     v = vp;
+}
+
+
+// Segment and weight of x (x^{n+1}, or the next x~ with Next) of moved
+// parcels, from the stored x and v
+template<bool Next>
+__attribute__((always_inline)) inline void locateUniform
+(
+    const label m,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const label N,
+    const scalar lo,
+    const scalar hi,
+    const scalar xc0,
+    const scalar rdx,
+    const scalar dt,
+    label* __restrict__ k,
+    scalar* __restrict__ w
+)
+{
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        const scalar y = Next ? reflected(x[j] + v[j]*dt, lo, hi) : x[j];
+        const scalar s = (y - xc0)*rdx;
+        k[j] = columnMesh::uniformSegment(s, N);
+        w[j] = columnMesh::uniformWeight(s, k[j], N);
+    }
 }
 
 
@@ -154,25 +198,18 @@ __attribute__((always_inline)) inline void moveUniformLoop
         }
     }
 
-    // Segment and weight of x^{n+1} and of the next x~
-    #pragma GCC ivdep
-    for (label j = 0; j < m; ++j)
-    {
-        const scalar sn = (x[j] - xc0)*rdx;
-        const label kn = columnMesh::uniformSegment(sn, N);
-        kNew[j] = kn;
-        wNew[j] = columnMesh::uniformWeight(sn, kn, N);
-    }
-    // Largest speed in eight lanes (GCC vector type: no reduction order)
-    typedef scalar lanes __attribute__((vector_size(8*sizeof(scalar))));
-    lanes vm;
-    std::memcpy(&vm, vMax, sizeof(lanes));
+    // Segment and weight of x^{n+1}, the largest speed in eight lanes
+    // (GCC vector type: no reduction order), the next x~
+    locateUniform<false>(m, x, v, N, lo, hi, xc0, rdx, dt, kNew, wNew);
+    using Foam::mppic1D::scalarLanes;
+    scalarLanes vm;
+    std::memcpy(&vm, vMax, sizeof(scalarLanes));
     label j8 = 0;
     for (; j8 + 8 <= m; j8 += 8)
     {
-        lanes vl;
-        std::memcpy(&vl, v + j8, sizeof(lanes));
-        const lanes av = vl < 0 ? -vl : vl;
+        scalarLanes vl;
+        std::memcpy(&vl, v + j8, sizeof(scalarLanes));
+        const scalarLanes av = vl < 0 ? -vl : vl;
         vm = av > vm ? av : vm;
     }
     for (; j8 < m; ++j8)
@@ -180,50 +217,28 @@ __attribute__((always_inline)) inline void moveUniformLoop
         const scalar av = v[j8] < 0 ? -v[j8] : v[j8];
         vm[0] = av > vm[0] ? av : vm[0];
     }
-    std::memcpy(vMax, &vm, sizeof(lanes));
-
-    #pragma GCC ivdep
-    for (label j = 0; j < m; ++j)
-    {
-        const scalar s2 = (reflected(x[j] + v[j]*dt, lo, hi) - xc0)*rdx;
-        const label k2 = columnMesh::uniformSegment(s2, N);
-        kNext[j] = k2;
-        wNext[j] = columnMesh::uniformWeight(s2, k2, N);
-    }
-}
-
-
-// Segment and weight of x (x^{n+1}, or the next x~ with Next) for
-// parcels that the one-segment guess missed: as moveUniformLoop's last
-// loops, from the stored x and v
-template<bool Next>
-__attribute__((always_inline)) inline void locateUniform
-(
-    const label m,
-    const scalar* __restrict__ x,
-    const scalar* __restrict__ v,
-    const label N,
-    const scalar lo,
-    const scalar hi,
-    const scalar xc0,
-    const scalar rdx,
-    const scalar dt,
-    label* __restrict__ k,
-    scalar* __restrict__ w
-)
-{
-    #pragma GCC ivdep
-    for (label j = 0; j < m; ++j)
-    {
-        const scalar y = Next ? reflected(x[j] + v[j]*dt, lo, hi) : x[j];
-        const scalar s = (y - xc0)*rdx;
-        k[j] = columnMesh::uniformSegment(s, N);
-        w[j] = columnMesh::uniformWeight(s, k[j], N);
-    }
+    std::memcpy(vMax, &vm, sizeof(scalarLanes));
+    locateUniform<true>(m, x, v, N, lo, hi, xc0, rdx, dt, kNext, wNext);
 }
 
 
 using Foam::mppic1D::scalarLanes;
+
+// reflected in lanes (lo2 = 2 lo, hi2 = 2 hi)
+__attribute__((always_inline)) inline scalarLanes reflectedLanes
+(
+    scalarLanes y,
+    const scalarLanes lo,
+    const scalarLanes hi,
+    const scalarLanes lo2,
+    const scalarLanes hi2
+)
+{
+    y = y < lo ? lo2 - y : y;
+    y = y > hi ? hi2 - y : y;
+    return y < lo ? lo : y;
+}
+
 
 // A chunk whose x~ lie in segment k0 (Span: in k0 and k0 + 1) in one
 // loop of lanes: [35] with the table entries selected by the sign of v
@@ -292,11 +307,9 @@ __attribute__((always_inline)) inline void moveInLanesLoop
         scalarLanes b = up ? Bu8 : Bd8, a = up ? Au8 : Ad8;
         if (Span)
         {
-            // Segment of x~ (reflected as columnMesh::reflected)
-            scalarLanes y = xv + vv*dt8;
-            y = y < lo8 ? lo2 - y : y;
-            y = y > hi8 ? hi2 - y : y;
-            y = y < lo8 ? lo8 : y;
+            // Segment of x~
+            const scalarLanes y =
+                reflectedLanes(xv + vv*dt8, lo8, hi8, lo2, hi2);
             const auto upper = (y - xc8)*rdx8 >= k08;
             b = upper ? (up ? Bu1 : Bd1) : b;
             a = upper ? (up ? Au1 : Ad1) : a;
@@ -338,9 +351,7 @@ __attribute__((always_inline)) inline void moveInLanesLoop
         scalarLanes y = xp + vp*dt8;
         if (Walls)
         {
-            y = y < lo8 ? lo2 - y : y;
-            y = y > hi8 ? hi2 - y : y;
-            y = y < lo8 ? lo8 : y;
+            y = reflectedLanes(y, lo8, hi8, lo2, hi2);
         }
         const scalarLanes s2 = (y - xc8)*rdx8;
         s2Min = s2 < s2Min ? s2 : s2Min;
@@ -487,21 +498,15 @@ void Foam::mppic1D::fusedParcelKernel::moveInLanes
     // Away from the walls, x^{n+1} outside the segment may have needed a
     // reflection: reflect now (as moveReflect), and the sums follow per
     // parcel. (In the segment it lies at least half a cell from a wall.)
-    const bool reflect = !walls && !fits(sRange[0]);
+    sums.newFits = fits(sRange[0]);
+    const bool reflect = !walls && !sums.newFits;
     if (reflect)
     {
         std::memcpy(out.vMax, vMax0, sizeof(vMax0));
         for (label j = 0; j < m; ++j)
         {
-            scalar& xp = x[p0 + j];
             scalar& vp = v[p0 + j];
-            const bool below = xp < lo_;
-            xp = below ? 2*lo_ - xp : xp;
-            vp = below ? -in.e*vp : vp;
-            const bool above = xp > hi_;
-            xp = above ? 2*hi_ - xp : xp;
-            vp = above ? -in.e*vp : vp;
-            xp = xp < lo_ ? lo_ : xp;
+            reflectMoved(in.e, lo_, hi_, x[p0 + j], vp);
             const scalar av = vp < 0 ? -vp : vp;
             out.vMax[0] = av > out.vMax[0] ? av : out.vMax[0];
         }
@@ -519,7 +524,6 @@ void Foam::mppic1D::fusedParcelKernel::moveInLanes
 
     sums.k = k0;
     sums.span = span;
-    sums.newFits = !reflect && fits(sRange[0]);
     sums.nextFits = !reflect && fits(sRange[1]);
     weights(lanes[0], lanes[1], lanes[2], sums.wNew);
     weights(lanes[3], lanes[4], lanes[5], sums.wNext);
