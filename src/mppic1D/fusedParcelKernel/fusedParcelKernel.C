@@ -249,10 +249,12 @@ __attribute__((always_inline)) inline scalarLanes reflectedLanes
 // uniformWeight); the range of s tells whether the guess held. Each
 // operation is one that moveUniformLoop, columnMesh and the run sums
 // perform, so the results are theirs to the last bit. Without Walls (a
-// chunk of one segment away from the walls) nothing is reflected: where
-// x^{n+1} lies in the segment, nothing had to be, and the next x~ lies in
-// it only if it needed no reflection either; otherwise the caller
-// reflects the chunk and sums it again
+// chunk of segments away from the walls, and for two segments no parcel
+// faster than a quarter cell a step, so that no x~ in them was
+// reflected) nothing is reflected: where x^{n+1} lies in the segments,
+// nothing had to be, and the next x~ lies in them only if it needed no
+// reflection either; otherwise the caller reflects the chunk and sums it
+// again
 template<bool Span, bool Walls>
 __attribute__((always_inline)) inline void moveInLanesLoop
 (
@@ -273,7 +275,6 @@ __attribute__((always_inline)) inline void moveInLanesLoop
     scalar* __restrict__ sums
 )
 {
-    static_assert(Walls || !Span, "two segments are moved with the walls");
     const scalarLanes zero = {0, 0, 0, 0, 0, 0, 0, 0};
     const scalarLanes lo8 = zero + lo, hi8 = zero + hi;
     const scalarLanes lo2 = zero + 2*lo, hi2 = zero + 2*hi;
@@ -309,7 +310,9 @@ __attribute__((always_inline)) inline void moveInLanesLoop
         {
             // Segment of x~
             const scalarLanes y =
-                reflectedLanes(xv + vv*dt8, lo8, hi8, lo2, hi2);
+                Walls
+              ? reflectedLanes(xv + vv*dt8, lo8, hi8, lo2, hi2)
+              : xv + vv*dt8;
             const auto upper = (y - xc8)*rdx8 >= k08;
             b = upper ? (up ? Bu1 : Bd1) : b;
             a = upper ? (up ? Au1 : Ad1) : a;
@@ -337,10 +340,12 @@ __attribute__((always_inline)) inline void moveInLanesLoop
         sMax = s > sMax ? s : sMax;
         if (Span)
         {
-            const auto upper = s >= k08;
-            wNew[0] += upper ? zero : s - km1;
-            wNew[1] += upper ? s - k08 : zero;
-            nHi[0] += upper ? one : zero;
+            // Masks select the additions (one masked add each): the same
+            // bits as adding 0, as the sums start at +0 and never are -0
+            const auto upper = s >= k08, lower = s < k08;
+            wNew[0] = lower ? wNew[0] + (s - km1) : wNew[0];
+            wNew[1] = upper ? wNew[1] + (s - k08) : wNew[1];
+            nHi[0] = upper ? nHi[0] + one : nHi[0];
         }
         else
         {
@@ -357,28 +362,28 @@ __attribute__((always_inline)) inline void moveInLanesLoop
         s2Min = s2 < s2Min ? s2 : s2Min;
         s2Max = s2 > s2Max ? s2 : s2Max;
         const auto up2 = vp > 0;
-        const scalarLanes n = up2 ? one : zero;
-        const scalarLanes vu = up2 ? vp : zero;
-        const scalarLanes vd = up2 ? zero : vp;
         if (Span)
         {
-            const auto upper = s2 >= k08;
-            wNext[0] += upper ? zero : s2 - km1;
-            wNext[1] += upper ? s2 - k08 : zero;
-            nHi[1] += upper ? one : zero;
-            nUp[0] += upper ? zero : n;
-            vUp[0] += upper ? zero : vu;
-            vDn[0] += upper ? zero : vd;
-            nUp[1] += upper ? n : zero;
-            vUp[1] += upper ? vu : zero;
-            vDn[1] += upper ? vd : zero;
+            const auto upper = s2 >= k08, lower = s2 < k08;
+            const scalarLanes n = up2 ? one : zero;
+            const scalarLanes vu = up2 ? vp : zero;
+            const scalarLanes vd = up2 ? zero : vp;
+            wNext[0] = lower ? wNext[0] + (s2 - km1) : wNext[0];
+            wNext[1] = upper ? wNext[1] + (s2 - k08) : wNext[1];
+            nHi[1] = upper ? nHi[1] + one : nHi[1];
+            nUp[0] = lower ? nUp[0] + n : nUp[0];
+            vUp[0] = lower ? vUp[0] + vu : vUp[0];
+            vDn[0] = lower ? vDn[0] + vd : vDn[0];
+            nUp[1] = upper ? nUp[1] + n : nUp[1];
+            vUp[1] = upper ? vUp[1] + vu : vUp[1];
+            vDn[1] = upper ? vDn[1] + vd : vDn[1];
         }
         else
         {
             wNext[0] += s2 - km1;
-            nUp[0] += n;
-            vUp[0] += vu;
-            vDn[0] += vd;
+            nUp[0] = up2 ? nUp[0] + one : nUp[0];
+            vUp[0] = up2 ? vUp[0] + vp : vUp[0];
+            vDn[0] = up2 ? vDn[0] : vDn[0] + vp;
         }
     }
 
@@ -470,7 +475,11 @@ void Foam::mppic1D::fusedParcelKernel::moveInLanes
     scalar lanes[12][8];
     scalar vMax0[8];
     std::memcpy(vMax0, out.vMax, sizeof(vMax0));
-    const bool walls = span || k0 == 0 || k0 == N;
+    // Segments next to a wall, or x~ that may have been reflected (a
+    // parcel that moved more than a quarter cell in the last step)
+    const bool walls =
+        k0 == 0 || k0 + span >= N
+     || (span && in.speedBound*in.dt >= 0.25/rdx_);
 
     #define callMoveInLanesLoop(Span, Walls)                                 \
         moveInLanesLoop<Span, Walls>                                         \
@@ -479,7 +488,8 @@ void Foam::mppic1D::fusedParcelKernel::moveInLanes
             in.B + c0, in.A + c0, k0, out.vMax, sRange, &lanes[0][0]         \
         )
 
-    if (span) callMoveInLanesLoop(true, true);
+    if (span && walls) callMoveInLanesLoop(true, true);
+    else if (span) callMoveInLanesLoop(true, false);
     else if (walls) callMoveInLanesLoop(false, true);
     else callMoveInLanesLoop(false, false);
 

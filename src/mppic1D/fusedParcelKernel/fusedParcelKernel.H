@@ -91,6 +91,11 @@ public:
         //  segments k .. k + span (span 0 or 1) and its parcels are of
         //  species s (the last step's nextCode), else -1
         label code;
+
+        //- A bound on |v^n| of every parcel (GREAT: none known). Below a
+        //  quarter cell per step, an x~ in a segment away from the walls
+        //  was not reflected
+        scalar speedBound;
     };
 
     //- Per-parcel results of a chunk

@@ -273,6 +273,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
     stress_(solidsStressModel::New(cloudDict_.subDict("solidsStress"))),
     residual_(0),
     maxParcelSpeed_(0),
+    speedBound_(GREAT),
     restarted_(false),
     timeSums_(0),
     timeGrid_(0),

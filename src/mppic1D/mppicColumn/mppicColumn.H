@@ -218,6 +218,10 @@ private:
             //- Largest parcel speed after the step [m/s]
             scalar maxParcelSpeed_;
 
+            //- A bound on every parcel's speed: maxParcelSpeed_ after a
+            //  move, GREAT before the first (for fusedParcelKernel)
+            scalar speedBound_;
+
             //- True when the start time held parcels to restart from
             bool restarted_;
 

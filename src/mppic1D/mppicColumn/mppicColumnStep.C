@@ -624,6 +624,7 @@ void Foam::mppic1D::mppicColumn::moveParcels(const scalar dt)
     thetaNew.finish();
 
     maxParcelSpeed_ = returnReduce(vMax, maxOp<scalar>());
+    speedBound_ = maxParcelSpeed_;
 
     if (transferDue() && transferParcels())
     {
