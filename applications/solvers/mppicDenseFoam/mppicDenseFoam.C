@@ -33,6 +33,7 @@ Description
 
 #include "fvCFD.H"
 #include "mppicColumn.H"
+#include "stepLog.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -64,10 +65,12 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
+    // Each step's ExecutionTime line; the log is flushed at write times
+    // and once a second (stepLog)
+    mppic1D::stepLog log(runTime);
+
     while (runTime.loop())
     {
-        // One flush a step (printExecutionTime's): a write to the log
-        // costs a system call
         Info<< "Time = " << runTime.timeName() << nl << nl;
 
         column.evolve();
@@ -79,10 +82,11 @@ int main(int argc, char *argv[])
 
         runTime.write();
 
-        runTime.printExecutionTime(Info);
+        log.endStep();
     }
 
     column.reportTiming();
+    log.report();
 
     Info<< "End\n" << endl;
 

@@ -37,6 +37,9 @@ Description
 #include "OFstream.H"
 #include "Random.H"
 #include "SquareMatrix.H"
+#include "logLine.H"
+#include <cstdio>
+#include <cstring>
 
 using namespace Foam;
 using namespace Foam::mppic1D;
@@ -452,6 +455,52 @@ static void testStokesRelaxation(Time& runTime, const fvMesh& mesh)
 }
 
 
+// The log's numbers against printf's %g: random mantissas at every decimal
+// exponent of the log's range, the numbers printf rounds at a tie of the
+// last digit (exact binary fractions), and the edges
+static void testLogNumbers()
+{
+    Random rnd(1234);
+    label n = 0, differ = 0;
+    std::string first;
+    auto compare = [&](const double x)
+    {
+        char a[32], b[32];
+        const int na = logLine::formatG(a, x);
+        a[na] = '\0';
+        std::snprintf(b, sizeof(b), "%g", x);
+        ++n;
+        if (std::strcmp(a, b) != 0)
+        {
+            if (!differ) first = std::string(a) + " vs " + b;
+            ++differ;
+        }
+    };
+    for (label i = 0; i < 400000; ++i)
+    {
+        const double m = 1 + 9*rnd.sample01<scalar>();
+        const int e = int(rnd.position<scalar>(-22, 22));
+        compare((i % 2 ? -1 : 1)*m*std::pow(10.0, e));
+    }
+    for (int k = -70; k <= 70; ++k)
+    {
+        compare(std::ldexp(1.0, k));
+        compare(std::ldexp(3.0, k));
+        compare(-std::ldexp(5.0, k));
+    }
+    for (const double x : {0.0, -0.0, 1.0, 9.999995, 9.9999949, 999999.5,
+        999999.4, 1e-5, 9.9999995e-5, 1e-4, 123456.0, 1234567.0, 1e20, 1e21,
+        1e-20, 1e-21, 0.1, 0.7, 2.5e-7, 1.0/3})
+    {
+        compare(x);
+    }
+    check("logLine.printfG", differ == 0,
+        "(" + std::to_string(differ) + " of " + std::to_string(n)
+      + " numbers differ from printf's %g" + (differ ? ": " + first : "")
+      + ")");
+}
+
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
@@ -466,6 +515,7 @@ int main(int argc, char *argv[])
 
     testWeights(col);
     testBlockSolver();
+    testLogNumbers();
     testDrag();
 
     runTime.setDeltaT(1e-3);

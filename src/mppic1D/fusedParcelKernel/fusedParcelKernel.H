@@ -203,12 +203,14 @@ public:
         ) const;
 
         //- Whether moveInLanes takes a chunk of m parcels: a uniform
-        //  column, a full chunk whose x~ lie in one segment or two
+        //  column, a chunk of whole lanes (m a multiple of 8: the last
+        //  chunk too, mostly) whose x~ lie in one segment or two
         //  neighbouring ones and whose parcels are of one species
         //  (in.code), no stress interpolation
         bool inLanes(const label m, const inputs& in) const
         {
-            return rdx_ > 0 && m == maxChunk && in.code >= 0 && !in.accLo;
+            return rdx_ > 0 && m > 0 && m % 8 == 0 && in.code >= 0
+                && !in.accLo;
         }
 
         //- move for a chunk that inLanes takes, in one loop of lanes that

@@ -204,6 +204,7 @@ void Foam::mppic1D::mppicColumn::updateTheta()
     volumeFraction(theta_);
     nextSumsValid_ = false;
     chunkCodesValid_ = false;
+    gasStateCurrent_ = false;
 }
 
 
@@ -275,6 +276,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
     maxParcelSpeed_(0),
     speedBound_(GREAT),
     restarted_(false),
+    gasStateCurrent_(false),
     timeSums_(0),
     timeGrid_(0),
     timeMove_(0),

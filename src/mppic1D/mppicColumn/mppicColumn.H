@@ -225,6 +225,11 @@ private:
             //- True when the start time held parcels to restart from
             bool restarted_;
 
+            //- Whether p_, pa_ and pb_ are those of a_ and theta_:
+            //  updateFields forms them after a step, and the next step's
+            //  gridStateAtN takes them (the gas state is a pow a cell)
+            bool gasStateCurrent_;
+
             //- Wall time of the stages [s]: parcel sums, grid, parcel move,
             //  and the parcel-steps and steps they cover
             scalar timeSums_, timeGrid_, timeMove_, parcelSteps_;

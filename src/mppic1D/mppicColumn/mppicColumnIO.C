@@ -168,15 +168,19 @@ void Foam::mppic1D::mppicColumn::updateFields()
     const label N = column_.nCells();
     const labelList& order = column_.cellOrder();
 
-    scalarField p(N), pa(N), pb(N);
-    gas_->correct(a_, theta_, p, pa, pb);
+    // The gas state, kept for the next step (gridStateAtN)
+    p_.setSize(N);
+    pa_.setSize(N);
+    pb_.setSize(N);
+    gas_->correct(a_, theta_, p_, pa_, pb_);
+    gasStateCurrent_ = true;
 
     forAll(order, i)
     {
         const label c = order[i];
         if (c < 0) continue;
         alpha_[c] = theta_[i];
-        pField_[c] = p[i];
+        pField_[c] = p_[i];
         alphaRhoField_[c] = a_[i];
         rhoField_[c] = gas_->active() ? a_[i]/(1 - theta_[i]) : 0;
 

@@ -24,6 +24,7 @@ Description
 
 #include "mppicColumn.H"
 #include "thetaRunSum.H"
+#include "logLine.H"
 #include <chrono>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -32,7 +33,11 @@ void Foam::mppic1D::mppicColumn::gridStateAtN()
 {
     const label N = column_.nCells();
 
-    gas_->correct(a_, theta_, p_, pa_, pb_);
+    if (!gasStateCurrent_)
+    {
+        gas_->correct(a_, theta_, p_, pa_, pb_);
+    }
+    gasStateCurrent_ = false;   // a_ and theta_ change in this step
     if (stress_->active())
     {
         stress_->correct(theta_, tau_, G_);
@@ -846,14 +851,17 @@ void Foam::mppic1D::mppicColumn::logStep(const scalar dt) const
             CoGas = max(CoGas, mag(2*M_[k]/(a_[k - 1] + a_[k])));
         }
     }
-    Info<< "Courant Number parcels max: " << maxParcelSpeed_*dt/dxMin
+    logLine line;
+    line<< "Courant Number parcels max: " << maxParcelSpeed_*dt/dxMin
         << " gas max: " << CoGas*dt/dxMin
-        << " acoustic max: " << CoAc*dt/dxMin << nl
-        << "alpha." << cloudName_ << " min: " << min(theta_)
-        << " max: " << max(theta_) << nl
-        << "blockThomas:  Solving for (alphaRho.air alpha." << cloudName_
+        << " acoustic max: " << CoAc*dt/dxMin << "\n"
+        << "alpha." << cloudName_.c_str() << " min: " << min(theta_)
+        << " max: " << max(theta_) << "\n"
+        << "blockThomas:  Solving for (alphaRho.air alpha."
+        << cloudName_.c_str()
         << "), Initial residual = 1, Final residual = " << residual_
-        << ", No Iterations 1" << nl;
+        << ", No Iterations 1\n";
+    Info<< line;
 }
 
 
