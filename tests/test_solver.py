@@ -6,10 +6,14 @@
   inside, theta < alphaPacked, wall volume fraction of the static bed;
 - conservation, read from the written files: real particles exactly, gas
   mass to round-off;
-- restart: 0 -> 4 s in one run equals 0 -> 2 s then 2 -> 4 s, bitwise.
+- restart: 0 -> 4 s in one run equals 0 -> 2 s then 2 -> 4 s, bitwise;
+- the slug's log: every step's lines (the log is flushed once a second,
+  at writes and at the end: none may be lost), its numbers as printf's %g
+  writes them, the timing summary.
 """
 import filecmp
 import os
+import re
 
 import numpy as np
 
@@ -138,8 +142,35 @@ def test_restart(full):
           % same)
 
 
+def test_log(case, steps=2000):
+    with open(os.path.join(case, "log.mppicDenseFoam")) as f:
+        text = f.read()
+    heads = ("Time = ", "Courant Number parcels max: ", "alpha.particles min: ",
+             "blockThomas:  Solving for", "ExecutionTime = ")
+    counts = [len(re.findall("(?m)^" + re.escape(h), text)) for h in heads]
+    check("log.everyStep", counts == [steps]*len(heads),
+          "(%s lines of %d steps)" % (counts, steps))
+    cpu = [float(c) for c in re.findall(r"(?m)^ExecutionTime = (\S+) s", text)]
+    check("log.executionTime", len(cpu) == steps and
+          all(b >= a for a, b in zip(cpu, cpu[1:])),
+          "(CPU times never decrease: %s .. %s s)" % (cpu[:1], cpu[-1:]))
+    numbers = re.findall(
+        r"(?m)(?:^Courant Number parcels max: | gas max: | acoustic max: |"
+        r"^alpha\.particles min: | max: |Final residual = )([-+0-9.e]+)", text)
+    bad = [s for s in numbers if "%g" % float(s) != s]
+    check("log.numbers", len(numbers) == 6*steps and not bad,
+          "(%d numbers, %d not as printf's %%g writes them%s)"
+          % (len(numbers), len(bad), ": %s" % bad[:3] if bad else ""))
+    summary = re.search(r"Time loop (\S+) us per step", text)
+    check("log.summary", summary is not None and float(summary.group(1)) > 0
+          and text.rstrip().endswith("End"),
+          "(time loop %s us per step; log ends with End)"
+          % (summary.group(1) if summary else "-"))
+
+
 if __name__ == "__main__":
     full = test_slug()
+    test_log(full)
     test_restart(full)
     test_granular()
     testlib.finish()

@@ -35,7 +35,8 @@ law (Wen-Yu keeps a 0.15 (eps Re)^0.687 term that cannot be switched off),
 to separate the drag-law difference from the numerical error.
 
 Full mode (default, ~5 min) adds the implicit-packing variant of MPPICFoam
-for the granular slab and both solvers' granular runs to 60 s (the bed).
+for the granular slab, both solvers' granular runs on 100 cells (same
+parcels) and to 60 s (the bed).
 --quick (~1 min) runs the accuracy cases and smaller cost runs (20x parcels)
 only.
 
@@ -78,6 +79,7 @@ SLUG["nParticle"] = SLUG["theta0"]*(SLUG["hi"] - SLUG["lo"])/SLUG["nParcels"]/VP
 GRAN = dict(tutorial="granularSedimentation", nParcels=500, nParticle=47746,
             lo=0.5, hi=1.0, theta0=0.2, dt=1e-3, endTime=5.0, nCells=50)
 LEVEL_A = 0.1           # theta level of the top edge A (theta0/2)
+REFINED = 100           # cells of the refined granular runs (full mode)
 
 
 # ---------------------------------------------------------------------------
@@ -120,11 +122,14 @@ def write_positions(path, n, lo, hi):
 
 
 def mppic_case(prob, name, nParcels=None, endTime=None, packing=None,
-               noOutput=False):
+               noOutput=False, cells=None):
     """Scratch copy of a validation/peer/MPPICFoam case, meshed."""
     dst = os.path.join(SCRATCH, name)
     shutil.rmtree(dst, ignore_errors=True)
     shutil.copytree(os.path.join(TEMPLATES, prob["tutorial"]), dst)
+    if cells:
+        caselib.set_entry(os.path.join(dst, "system", "blockMeshDict"),
+                          "nCells", cells)
     n = nParcels or prob["nParcels"]
     cp = os.path.join(dst, "constant", "kinematicCloudProperties")
     caselib.set_entry(cp, "nParticle",
@@ -144,9 +149,13 @@ def mppic_case(prob, name, nParcels=None, endTime=None, packing=None,
     return dst
 
 
-def ours_case(prob, name, nParcels=None, endTime=None, noOutput=False):
+def ours_case(prob, name, nParcels=None, endTime=None, noOutput=False,
+              cells=None):
     """Scratch copy of the mppicDenseFoam tutorial, meshed."""
     dst = caselib.copy_case(prob["tutorial"], os.path.join("peer", name))
+    if cells:
+        caselib.set_entry(os.path.join(dst, "system", "blockMeshDict"),
+                          "nCells", cells)
     cp = os.path.join(dst, "constant", "cloudProperties")
     if nParcels:
         caselib.set_entry(cp, "nParcels", nParcels)
@@ -200,6 +209,22 @@ def level_from_top(x, a, level):
     return None
 
 
+def weighted(exact, x, solver, sub=100):
+    """An exact profile exact(xs) seen through the solver's grid weighting:
+    hat averages over the two neighbouring cells (mppicDenseFoam's linear
+    weighting [23]) or cell averages (MPPICFoam's cell sums of parcel
+    volumes), at the cell centres x (away from the walls)."""
+    dx = x[1] - x[0]
+    if solver == "ours":
+        xi = (np.arange(2*sub) + 0.5)/sub - 1
+        w = 1 - np.abs(xi)
+    else:
+        xi = (np.arange(sub) + 0.5)/sub - 0.5
+        w = np.ones(sub)
+    th = exact((x[:, None] + dx*xi[None, :]).ravel()).reshape(len(x), len(xi))
+    return (th*w[None, :]).sum(axis=1)/w.sum()
+
+
 def measure_slug(case, solver):
     h2, h4 = parcel_heights(case, 2, solver), parcel_heights(case, 4, solver)
     v = (h2.mean() - h4.mean())/2
@@ -212,16 +237,29 @@ def measure_slug(case, solver):
     # the same reference as validation/convergence.py: cell averages of the
     # drift-flux profile (shock on top, 1.2 mm fan at the bottom), moved up
     # by the start-up lag v/D (1.1 mm) of a fall from rest
-    exact = convergence.Slug().exact_profile(x, 4)
+    slug = convergence.Slug()
+    exact = slug.exact_profile(x, 4)
     l1 = np.abs(a - exact).sum()/exact.sum()
-    return dict(v=v, vGrid=vGrid, L1=l1)
+    # and in the solver's own weighting: the cell averages above are
+    # MPPICFoam's; a hat-weighted profile is smoother by construction
+    lag = slug.ref*4 - slug.travel(4)
+    own = weighted(lambda xs: driftflux.sedimentation_profile(
+        xs - lag, 4, theta0=slug.THETA0), x, solver)
+    l1Own = np.abs(a - own).sum()/own.sum()
+    return dict(v=v, vGrid=vGrid, L1=l1, L1own=l1Own)
 
 
 def measure_granular(case, solver):
+    """A at 2 and 5 s, and the same level of the exact profile seen through
+    the solver's grid weighting (where the edge lies in its cell moves the
+    level of a sharp edge by up to a tenth of a cell)."""
     out = {}
     for t in (2, 5):
         x, a = theta_profile(case, t, solver)
         out["A%d" % t] = level_from_top(x, a, LEVEL_A)
+        own = weighted(lambda xs: driftflux.sedimentation_profile(
+            xs, t, theta0=GRAN["theta0"]), x, solver)
+        out["A%dweighted" % t] = level_from_top(x, own, LEVEL_A)
     return out
 
 
@@ -272,12 +310,13 @@ def main():
     acc = []        # accuracy rows
     runs = {}       # run info per (problem, solver)
 
-    def add_run(prob, solver, label, case, wall, cpu):
+    def add_run(prob, solver, label, case, wall, cpu, cells=None):
         steps = int(round(prob["endTime"]/prob["dt"]))
-        runs[(prob["tutorial"], label)] = dict(
+        runs[(prob["tutorial"], label, cells)] = dict(
             problem=prob["tutorial"], solver=solver, variant=label,
             case=os.path.relpath(case, ROOT), wallTime=wall, cpuTime=cpu,
-            steps=steps, parcels=prob["nParcels"], cells=prob["nCells"],
+            steps=steps, parcels=prob["nParcels"],
+            cells=cells or prob["nCells"],
             nsPerParcelStepWall=1e9*wall/(steps*prob["nParcels"]),
             nsPerParcelStepCpu=1e9*cpu/(steps*prob["nParcels"]))
 
@@ -306,38 +345,55 @@ def main():
                         quantity="profile at 4 s vs drift-flux profile (rel. L1)",
                         analytic=0.0, analyticOwnLaw=None, value=m["L1"],
                         error=m["L1"], errorOwnLaw=None))
+        acc.append(dict(problem="7 dispersed slug", solver=label,
+                        quantity="profile at 4 s vs drift-flux profile in the "
+                        "solver's grid weighting (rel. L1)",
+                        analytic=0.0, analyticOwnLaw=None, value=m["L1own"],
+                        error=m["L1own"], errorOwnLaw=None))
         print("  %-15s v = %.5f m/s (%+.3f%%), wall %.2f s" % (
             label, m["v"], 100*(m["v"]/refSlug - 1), wall), flush=True)
 
     # -- accuracy: granular sedimentation -----------------------------------
     print("== granular sedimentation", flush=True)
-    variants = [("ours", "mppicDenseFoam", None),
-                ("MPPICFoam", "MPPICFoam", None)]
+    # The paper's grid, and (full mode) both solvers on twice as many cells
+    # with the same parcels: the top edge's error at 50 cells is a tenth of
+    # a cell either way, and depends on where the edge lies in its cell
+    variants = [("ours", "mppicDenseFoam", None, None),
+                ("MPPICFoam", "MPPICFoam", None, None)]
     if not quick:
-        variants.append(("MPPICFoam", "MPPICFoam implicit packing", "implicit"))
-    for solver, label, packing in variants:
+        variants += [("MPPICFoam", "MPPICFoam implicit packing", "implicit", None),
+                     ("ours", "mppicDenseFoam", None, REFINED),
+                     ("MPPICFoam", "MPPICFoam", None, REFINED)]
+    for solver, label, packing, cells in variants:
+        suffix = ("_" + packing if packing else "") + \
+            ("_%dcells" % cells if cells else "")
         if solver == "ours":
-            case = ours_case(GRAN, "ours_granularSedimentation")
+            case = ours_case(GRAN, "ours_granularSedimentation" + suffix,
+                             cells=cells)
             wall, cpu = timed(case, "mppicDenseFoam")
         else:
-            case = mppic_case(GRAN, "MPPICFoam_granularSedimentation"
-                              + ("_" + packing if packing else ""),
-                              packing=packing)
+            case = mppic_case(GRAN, "MPPICFoam_granularSedimentation" + suffix,
+                              packing=packing, cells=cells)
             wall, cpu = timed(case, "MPPICFoam")
-        add_run(GRAN, solver, label, case, wall, cpu)
+        add_run(GRAN, solver, label, case, wall, cpu, cells)
         m = measure_granular(case, solver)
         for t in (2, 5):
             x = m["A%d" % t]
             own = frontsWY[t] if solver != "ours" else fronts[t]
             acc.append(dict(
-                problem="8 granular sedimentation", solver=label,
+                problem="8 granular sedimentation"
+                + (", %d cells" % cells if cells else ""), solver=label,
                 quantity="top edge A (theta 0.1) at %d s [m]" % t,
                 analytic=fronts[t], analyticOwnLaw=own, value=x,
                 error=None if x is None else (x - GRAN["hi"])/(fronts[t] - GRAN["hi"]) - 1,
                 errorOwnLaw=None if x is None else (x - GRAN["hi"])/(own - GRAN["hi"]) - 1,
-                errorMm=None if x is None else 1e3*(x - fronts[t])))
+                errorMm=None if x is None else 1e3*(x - fronts[t]),
+                weighted=m["A%dweighted" % t],
+                errorWeightedMm=None if x is None else
+                1e3*(x - m["A%dweighted" % t])))
         print("  %-27s A(2 s) = %s, A(5 s) = %s m, wall %.2f s" % (
-            label, f4(m["A2"]), f4(m["A5"]), wall), flush=True)
+            label + (" %d cells" % cells if cells else ""), f4(m["A2"]),
+            f4(m["A5"]), wall), flush=True)
 
     # -- the bed at 60 s (full mode) ------------------------------------------
     bed = []
@@ -454,15 +510,28 @@ def report(quick, acc, runs, bed, cost, total, refs):
              "vs the paper's law %.5f and %.5f m/s)."
              % (refs["slugOwnLaw"], -refs["vAOwnLaw"], refs["slug"], -refs["vA"]),
              "",
+             "The two solvers put the parcels on the grid differently: "
+             "mppicDenseFoam by hat functions over two cells ([23]), MPPICFoam "
+             "as cell sums. Seen through either weighting, the exact profile "
+             "changes: a sharp edge's theta = 0.1 level moves by up to a tenth "
+             "of a cell with the edge's place in its cell, and a hat-weighted "
+             "profile is smoother than cell averages. The rows and columns "
+             "\"in the solver's grid weighting\" compare each solver with the "
+             "exact profile weighted as it weights its parcels (the paper's "
+             "drag law), which leaves the error of where the parcels are. The "
+             "100-cell rows run both solvers on twice the paper's cells with "
+             "the same parcels.",
+             "",
              "## Accuracy", "",
-             "| problem | quantity | solver | analytic | analytic, own drag law | value | error | error vs own law | error [mm] |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| problem | quantity | solver | analytic | analytic, own drag law | value | error | error vs own law | error [mm] | exact edge in the solver's weighting | error vs it [mm] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in acc:
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             r["problem"], r["quantity"], r["solver"], f4(r["analytic"]),
             f4(r["analyticOwnLaw"]), f4(r["value"], "%.6g"),
             pct(r["error"]) if "L1" not in r["quantity"] else f4(r["error"], "%.4f"),
-            pct(r["errorOwnLaw"]), f4(r.get("errorMm"), "%+.2f")))
+            pct(r["errorOwnLaw"]), f4(r.get("errorMm"), "%+.2f"),
+            f4(r.get("weighted"), "%.6g"), f4(r.get("errorWeightedMm"), "%+.2f")))
 
     # error ratios
     lines += ["", "Error ratios |MPPICFoam| / |mppicDenseFoam| (same quantity; "
@@ -478,8 +547,12 @@ def report(quick, acc, runs, bed, cost, total, refs):
             own = ""
             if r.get("errorOwnLaw") is not None and o.get("errorOwnLaw"):
                 own = " (%.2f)" % (abs(r["errorOwnLaw"])/abs(o["errorOwnLaw"]))
-            lines.append("- %s, %s, %s: %.2f%s" % (
-                p, q, s, abs(r["error"])/abs(o["error"]), own))
+            weighted = ""
+            if r.get("errorWeightedMm") is not None and o.get("errorWeightedMm"):
+                weighted = "; against the exact edge in each solver's weighting %.2f" % (
+                    abs(r["errorWeightedMm"])/abs(o["errorWeightedMm"]))
+            lines.append("- %s, %s, %s: %.2f%s%s" % (
+                p, q, s, abs(r["error"])/abs(o["error"]), own, weighted))
 
     lines += ["", "## Run time of the accuracy runs", "",
               "Wall and CPU time of the solver (start-up and output included); "
@@ -494,11 +567,12 @@ def report(quick, acc, runs, bed, cost, total, refs):
             r["nsPerParcelStepCpu"]))
     lines += ["", "Time ratios MPPICFoam / mppicDenseFoam:", ""]
     for p in ("dispersedSlug", "granularSedimentation"):
-        o = [r for r in runs if r["problem"] == p and r["solver"] == "ours"]
         for r in runs:
+            o = [q for q in runs if q["problem"] == p and q["solver"] == "ours"
+                 and q["cells"] == r["cells"]]
             if r["problem"] == p and r["solver"] != "ours" and o:
-                lines.append("- %s, %s: wall %.1fx, CPU %.1fx" % (
-                    p, r["variant"], r["wallTime"]/o[0]["wallTime"],
+                lines.append("- %s, %s, %d cells: wall %.1fx, CPU %.1fx" % (
+                    p, r["variant"], r["cells"], r["wallTime"]/o[0]["wallTime"],
                     r["cpuTime"]/max(o[0]["cpuTime"], 1e-9)))
 
     lines += ["", "## Cost per parcel-step", "",
