@@ -224,6 +224,20 @@ __attribute__((always_inline)) inline void moveUniformLoop
 
 using Foam::mppic1D::scalarLanes;
 
+// |y| in lanes: the sign bit cleared (one instruction; -0 becomes +0, which
+// the largest speed cannot tell from -0)
+__attribute__((always_inline)) inline scalarLanes magLanes(const scalarLanes y)
+{
+    typedef int64_t bitLanes __attribute__((vector_size(8*sizeof(int64_t))));
+    bitLanes b;
+    std::memcpy(&b, &y, sizeof(b));
+    b &= INT64_MAX;
+    scalarLanes r;
+    std::memcpy(&r, &b, sizeof(r));
+    return r;
+}
+
+
 // reflected in lanes (lo2 = 2 lo, hi2 = 2 hi)
 __attribute__((always_inline)) inline scalarLanes reflectedLanes
 (
@@ -331,8 +345,7 @@ __attribute__((always_inline)) inline void moveInLanesLoop
         }
         std::memcpy(x + j, &xp, sizeof(xp));
         std::memcpy(v + j, &vp, sizeof(vp));
-        const scalarLanes av = vp < 0 ? -vp : vp;
-        vm = av > vm ? av : vm;
+        vm = magLanes(vp) > vm ? magLanes(vp) : vm;
 
         // Weight at x^{n+1}
         const scalarLanes s = (xp - xc8)*rdx8;
