@@ -133,6 +133,8 @@ void Foam::mppic1D::mppicColumn::sortKeys(labelList& key) const
 }
 
 
+// (512-bit vectors where the processor has them, as the kernel)
+__attribute__((target_clones("avx512f", "default")))
 bool Foam::mppic1D::mppicColumn::sorted() const
 {
     // Without a key list: the check costs no memory, a sort 4 bytes a
