@@ -224,17 +224,37 @@ __attribute__((always_inline)) inline void moveUniformLoop
 
 using Foam::mppic1D::scalarLanes;
 
+typedef int64_t int64Lanes __attribute__((vector_size(8*sizeof(int64_t))));
+
 // |y| in lanes: the sign bit cleared (one instruction; -0 becomes +0, which
 // the largest speed cannot tell from -0)
 __attribute__((always_inline)) inline scalarLanes magLanes(const scalarLanes y)
 {
-    typedef int64_t bitLanes __attribute__((vector_size(8*sizeof(int64_t))));
-    bitLanes b;
+    int64Lanes b;
     std::memcpy(&b, &y, sizeof(b));
     b &= INT64_MAX;
     scalarLanes r;
     std::memcpy(&r, &b, sizeof(r));
     return r;
+}
+
+
+// Smallest and largest of eight lanes, by halves (exact: no rounding)
+__attribute__((always_inline)) inline scalar laneMin(scalarLanes a)
+{
+    const int64Lanes h4 = {4, 5, 6, 7, 0, 1, 2, 3}, h2 = {2, 3, 0, 1, 6, 7, 4, 5};
+    const int64Lanes h1 = {1, 0, 3, 2, 5, 4, 7, 6};
+    scalarLanes b = __builtin_shuffle(a, h4);
+    a = b < a ? b : a;
+    b = __builtin_shuffle(a, h2);
+    a = b < a ? b : a;
+    b = __builtin_shuffle(a, h1);
+    return b[0] < a[0] ? b[0] : a[0];
+}
+
+__attribute__((always_inline)) inline scalar laneMax(const scalarLanes a)
+{
+    return -laneMin(-a);
 }
 
 
@@ -286,7 +306,7 @@ __attribute__((always_inline)) inline void moveInLanesLoop
     const label k0,
     scalar* __restrict__ vMax,
     scalar sRange[2][2],
-    scalar* __restrict__ sums
+    Foam::mppic1D::fusedParcelKernel::laneSums& sums
 )
 {
     const scalarLanes zero = {0, 0, 0, 0, 0, 0, 0, 0};
@@ -401,23 +421,21 @@ __attribute__((always_inline)) inline void moveInLanesLoop
     }
 
     std::memcpy(vMax, &vm, sizeof(vm));
-    sRange[0][0] = sRange[0][1] = sMin[0];
-    sRange[1][0] = sRange[1][1] = s2Min[0];
-    for (int l = 0; l < 8; ++l)
+    sRange[0][0] = laneMin(sMin);
+    sRange[0][1] = laneMax(sMax);
+    sRange[1][0] = laneMin(s2Min);
+    sRange[1][1] = laneMax(s2Max);
+    std::memcpy(sums.wNew[0], &wNew[0], sizeof(scalarLanes));
+    std::memcpy(sums.wNew[1], &wNew[1], sizeof(scalarLanes));
+    std::memcpy(sums.nHiNew, &nHi[0], sizeof(scalarLanes));
+    std::memcpy(sums.wNext[0], &wNext[0], sizeof(scalarLanes));
+    std::memcpy(sums.wNext[1], &wNext[1], sizeof(scalarLanes));
+    std::memcpy(sums.nHiNext, &nHi[1], sizeof(scalarLanes));
+    for (int r = 0; r < 2; ++r)
     {
-        sRange[0][0] = sMin[l] < sRange[0][0] ? sMin[l] : sRange[0][0];
-        sRange[0][1] = sMax[l] > sRange[0][1] ? sMax[l] : sRange[0][1];
-        sRange[1][0] = s2Min[l] < sRange[1][0] ? s2Min[l] : sRange[1][0];
-        sRange[1][1] = s2Max[l] > sRange[1][1] ? s2Max[l] : sRange[1][1];
-    }
-    const scalarLanes* all[12] =
-    {
-        &wNew[0], &wNew[1], &nHi[0], &wNext[0], &wNext[1], &nHi[1],
-        &nUp[0], &nUp[1], &vUp[0], &vUp[1], &vDn[0], &vDn[1]
-    };
-    for (int i = 0; i < 12; ++i)
-    {
-        std::memcpy(sums + 8*i, all[i], sizeof(scalarLanes));
+        std::memcpy(sums.nUp[r], &nUp[r], sizeof(scalarLanes));
+        std::memcpy(sums.vUp[r], &vUp[r], sizeof(scalarLanes));
+        std::memcpy(sums.vDn[r], &vDn[r], sizeof(scalarLanes));
     }
 }
 
@@ -485,7 +503,6 @@ void Foam::mppic1D::fusedParcelKernel::moveInLanes
     const label k0 = key % (N + 1);
     const label c0 = 2*key;
     scalar sRange[2][2];
-    scalar lanes[12][8];
     scalar vMax0[8];
     std::memcpy(vMax0, out.vMax, sizeof(vMax0));
     // Segments next to a wall, or x~ that may have been reflected (a
@@ -498,7 +515,7 @@ void Foam::mppic1D::fusedParcelKernel::moveInLanes
         moveInLanesLoop<Span, Walls>                                         \
         (                                                                    \
             m, x + p0, v + p0, lo_, hi_, xc0_, rdx_, in.dt, in.e,            \
-            in.B + c0, in.A + c0, k0, out.vMax, sRange, &lanes[0][0]         \
+            in.B + c0, in.A + c0, k0, out.vMax, sRange, sums                 \
         )
 
     if (span && walls) callMoveInLanesLoop(true, true);
@@ -535,26 +552,26 @@ void Foam::mppic1D::fusedParcelKernel::moveInLanes
         }
     }
 
-    auto weights = [&](const scalar* wLo, const scalar* wHi, const scalar* nHi,
-        scalar w[2][8])
+    // The constant weights of the wall segments
+    auto weights = [&](const scalar nHi[8], scalar w[2][8])
     {
         for (label l = 0; l < 8; ++l)
         {
-            w[0][l] = k0 == 0 ? m/8 - nHi[l] : (k0 == N ? 0 : wLo[l]);
-            w[1][l] = kHi == N ? 0 : wHi[l];
+            w[0][l] = k0 == 0 ? m/8 - nHi[l] : (k0 == N ? 0 : w[0][l]);
+            w[1][l] = kHi == N ? 0 : w[1][l];
         }
     };
+    if (k0 == 0 || kHi == N)
+    {
+        weights(sums.nHiNew, sums.wNew);
+        weights(sums.nHiNext, sums.wNext);
+    }
 
     sums.k = k0;
     sums.span = span;
     sums.nextFits = !reflect && fits(sRange[1]);
-    weights(lanes[0], lanes[1], lanes[2], sums.wNew);
-    weights(lanes[3], lanes[4], lanes[5], sums.wNext);
-    std::memcpy(sums.nHiNew, lanes[2], sizeof(sums.nHiNew));
-    std::memcpy(sums.nHiNext, lanes[5], sizeof(sums.nHiNext));
-    std::memcpy(sums.nUp, lanes[6], sizeof(sums.nUp));
-    std::memcpy(sums.vUp, lanes[8], sizeof(sums.vUp));
-    std::memcpy(sums.vDn, lanes[10], sizeof(sums.vDn));
+    sums.nHiNewTotal = Foam::mppic1D::laneTotal(sums.nHiNew);
+    sums.nHiNextTotal = Foam::mppic1D::laneTotal(sums.nHiNext);
 
     if (!sums.newFits)
     {
@@ -567,7 +584,7 @@ void Foam::mppic1D::fusedParcelKernel::moveInLanes
     if (sums.nextFits)
     {
         // Two segments narrow to one when either is left empty
-        const scalar nHi = Foam::mppic1D::laneTotal(sums.nHiNext);
+        const scalar nHi = sums.nHiNextTotal;
         out.nextCode =
             !span ? in.code
           : nHi == 0 ? 2*key

@@ -130,6 +130,9 @@ public:
         //  the number of parcels in the upper segment
         scalar wNew[2][8], wNext[2][8], nHiNew[8], nHiNext[8];
 
+        //- Those numbers in the upper segment, summed over the lanes
+        scalar nHiNewTotal, nHiNextTotal;
+
         //- At the next x~: number of parcels with v > 0, sum of v over
         //  those and over the others
         scalar nUp[2][8], vUp[2][8], vDn[2][8];

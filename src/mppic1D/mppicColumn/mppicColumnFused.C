@@ -278,7 +278,7 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
                 const label k0 = sums.k, k1 = sums.k + sums.span;
                 if (sums.newFits)
                 {
-                    const scalar nHi = laneTotal(sums.nHiNew);
+                    const scalar nHi = sums.nHiNewTotal;
                     if (m > nHi)
                     {
                         thetaNew.addLanes(k0, m - nHi, volSp, sums.wNew[0]);
@@ -294,7 +294,7 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
                 }
                 if (sums.nextFits)
                 {
-                    const scalar nHi = laneTotal(sums.nHiNext);
+                    const scalar nHi = sums.nHiNextTotal;
                     for (label r = 0; r < 2; ++r)
                     {
                         const scalar nr = r ? nHi : m - nHi;
