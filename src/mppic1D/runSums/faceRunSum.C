@@ -19,20 +19,6 @@ License
 #include "scalarLanes.H"
 #include <cstring>
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-inline void Foam::mppic1D::faceRunSum::start(const label key)
-{
-    scalar* f = &sums_[4*key_];
-    for (label i = 0; i < 4; ++i)
-    {
-        f[i] += run_[i];
-        run_[i] = 0;
-    }
-    key_ = key;
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::mppic1D::faceRunSum::faceRunSum(scalarField& sums, const label nSpecies)
@@ -165,25 +151,6 @@ void Foam::mppic1D::faceRunSum::add
     {
         run_[i] += laneTotal(&a[i][0]);
     }
-}
-
-
-void Foam::mppic1D::faceRunSum::addLanes
-(
-    const label key,
-    const scalar n,
-    const scalar vol,
-    const scalar* nUp,
-    const scalar* vUp,
-    const scalar* vDn
-)
-{
-    const scalar u = laneTotal(nUp);
-    if (key != key_) start(key);
-    run_[0] += vol*u;
-    run_[1] += vol*(n - u);
-    run_[2] += vol*laneTotal(vUp);
-    run_[3] += vol*laneTotal(vDn);
 }
 
 

@@ -24,6 +24,7 @@ Description
     eight lanes added in a fixed order.
 
 SourceFiles
+    faceRunSumI.H
     faceRunSum.C
 
 \*---------------------------------------------------------------------------*/
@@ -90,7 +91,7 @@ public:
         //- Add n parcels of one key k nS + s and one volume vol, given in
         //  eight lanes (scalarLanes.H) the number with v > 0, the sum of v
         //  over those and over the others
-        void addLanes
+        inline void addLanes
         (
             const label key,
             const scalar n,
@@ -109,6 +110,12 @@ public:
 
 } // End namespace mppic1D
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "faceRunSumI.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 #endif
 

@@ -19,17 +19,6 @@ License
 #include "scalarLanes.H"
 #include <cstring>
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-inline void Foam::mppic1D::thetaRunSum::start(const label k)
-{
-    pad_[k_] += lo_;
-    pad_[k_ + 1] += hi_;
-    k_ = k;
-    lo_ = hi_ = 0;
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::mppic1D::thetaRunSum::thetaRunSum(scalarField& pad)
@@ -131,21 +120,6 @@ void Foam::mppic1D::thetaRunSum::add
     if (k0 != k_) start(k0);
     lo_ += laneTotal(&lo[0]);
     hi_ += laneTotal(&hi[0]);
-}
-
-
-void Foam::mppic1D::thetaRunSum::addLanes
-(
-    const label k,
-    const scalar n,
-    const scalar vol,
-    const scalar* w
-)
-{
-    const scalar W = laneTotal(w);
-    if (k != k_) start(k);
-    lo_ += vol*(n - W);
-    hi_ += vol*W;
 }
 
 

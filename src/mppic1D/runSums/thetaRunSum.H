@@ -29,6 +29,7 @@ Description
     gets the same bits.
 
 SourceFiles
+    thetaRunSumI.H
     thetaRunSum.C
 
 \*---------------------------------------------------------------------------*/
@@ -88,7 +89,7 @@ public:
 
         //- Add n parcels of one segment k and one volume vol, given the
         //  sum of their weights w in eight lanes (scalarLanes.H)
-        void addLanes
+        inline void addLanes
         (
             const label k,
             const scalar n,
@@ -105,6 +106,12 @@ public:
 
 } // End namespace mppic1D
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "thetaRunSumI.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 #endif
 

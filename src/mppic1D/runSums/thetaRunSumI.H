@@ -1,0 +1,48 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | mppicDenseFoam: 1D MP-PIC for dense
+     \\/     M anipulation  | particulate flows (Andrews & O'Rourke 1996)
+-------------------------------------------------------------------------------
+License
+    This file is part of mppicDenseFoam, built on OpenFOAM.
+
+    mppicDenseFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "scalarLanes.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+inline void Foam::mppic1D::thetaRunSum::start(const label k)
+{
+    pad_[k_] += lo_;
+    pad_[k_ + 1] += hi_;
+    k_ = k;
+    lo_ = hi_ = 0;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+inline void Foam::mppic1D::thetaRunSum::addLanes
+(
+    const label k,
+    const scalar n,
+    const scalar vol,
+    const scalar* w
+)
+{
+    const scalar W = laneTotal(w);
+    if (k != k_) start(k);
+    lo_ += vol*(n - W);
+    hi_ += vol*W;
+}
+
+
+// ************************************************************************* //
