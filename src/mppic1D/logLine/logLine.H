@@ -37,7 +37,7 @@ SourceFiles
 
 #include "scalar.H"
 #include "label.H"
-#include "Ostream.H"
+#include "OSstream.H"
 
 namespace Foam
 {
@@ -90,10 +90,12 @@ public:
 };
 
 
-//- Write the line's text
-inline Ostream& operator<<(Ostream& os, logLine& line)
+//- Write the line's text (straight to the std::ostream: Ostream's
+//  write of a string counts its newlines first, a pass over the text)
+inline OSstream& operator<<(OSstream& os, logLine& line)
 {
-    return os << line.c_str();
+    os.stdStream() << line.c_str();
+    return os;
 }
 
 

@@ -861,7 +861,7 @@ void Foam::mppic1D::mppicColumn::logStep(const scalar dt) const
         << cloudName_.c_str()
         << "), Initial residual = 1, Final residual = " << residual_
         << ", No Iterations 1\n";
-    Info<< line;
+    static_cast<OSstream&>(Info)<< line;
 }
 
 

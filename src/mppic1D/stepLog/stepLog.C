@@ -104,7 +104,7 @@ void Foam::mppic1D::stepLog::endStep()
     logLine line;
     line<< "ExecutionTime = " << cpuTime_ << " s  ClockTime = "
         << runTime_.elapsedClockTime() << " s\n\n";
-    Info<< line;
+    static_cast<OSstream&>(Info)<< line;
 
     if (runTime_.writeTime() || since(flushed_) >= flushInterval)
     {

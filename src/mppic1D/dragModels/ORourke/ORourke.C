@@ -57,10 +57,12 @@ void Foam::mppic1D::dragModels::ORourke::correct(const scalarField& eps)
 {
     f1_.setSize(eps.size());
     f2_.setSize(eps.size());
+    // (pow(1, y) is 1 exactly: cells without particles need no pow)
     forAll(eps, i)
     {
-        f1_[i] = std::pow(eps[i], -n1_);
-        f2_[i] = ReynoldsTerm_ ? std::pow(eps[i], -n2_)/6 : 0;
+        const bool clear = eps[i] == 1;
+        f1_[i] = clear ? 1 : std::pow(eps[i], -n1_);
+        f2_[i] = ReynoldsTerm_ ? (clear ? 1 : std::pow(eps[i], -n2_))/6 : 0;
     }
 }
 
