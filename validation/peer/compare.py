@@ -80,6 +80,8 @@ GRAN = dict(tutorial="granularSedimentation", nParcels=500, nParticle=47746,
             lo=0.5, hi=1.0, theta0=0.2, dt=1e-3, endTime=5.0, nCells=50)
 LEVEL_A = 0.1           # theta level of the top edge A (theta0/2)
 REFINED = 100           # cells of the refined granular runs (full mode)
+STIFF_GAS = 1e7         # pRef of the gas variant as incompressible as MPPICFoam's
+STIFF_LABEL = "mppicDenseFoam, pRef 1e7"
 
 
 # ---------------------------------------------------------------------------
@@ -150,12 +152,15 @@ def mppic_case(prob, name, nParcels=None, endTime=None, packing=None,
 
 
 def ours_case(prob, name, nParcels=None, endTime=None, noOutput=False,
-              cells=None):
+              cells=None, pRef=None):
     """Scratch copy of the mppicDenseFoam tutorial, meshed."""
     dst = caselib.copy_case(prob["tutorial"], os.path.join("peer", name))
     if cells:
         caselib.set_entry(os.path.join(dst, "system", "blockMeshDict"),
                           "nCells", cells)
+    if pRef:
+        caselib.set_entry(os.path.join(dst, "constant", "gasProperties"),
+                          "pRef", pRef)
     cp = os.path.join(dst, "constant", "cloudProperties")
     if nParcels:
         caselib.set_entry(cp, "nParcels", nParcels)
@@ -357,19 +362,26 @@ def main():
     print("== granular sedimentation", flush=True)
     # The paper's grid, and (full mode) both solvers on twice as many cells
     # with the same parcels: the top edge's error at 50 cells is a tenth of
-    # a cell either way, and depends on where the edge lies in its cell
+    # a cell either way, and depends on where the edge lies in its cell.
+    # The paper's gas (pRef 1e5) is compressible enough to speed the slab's
+    # fall by 0.3% (its pressure carries the slab's weight, 900 Pa): the
+    # pRef 1e7 variant has the incompressible gas of MPPICFoam and of the
+    # drift-flux solution
     variants = [("ours", "mppicDenseFoam", None, None),
+                ("ours", STIFF_LABEL, STIFF_GAS, None),
                 ("MPPICFoam", "MPPICFoam", None, None)]
     if not quick:
         variants += [("MPPICFoam", "MPPICFoam implicit packing", "implicit", None),
                      ("ours", "mppicDenseFoam", None, REFINED),
+                     ("ours", STIFF_LABEL, STIFF_GAS, REFINED),
                      ("MPPICFoam", "MPPICFoam", None, REFINED)]
     for solver, label, packing, cells in variants:
-        suffix = ("_" + packing if packing else "") + \
+        # (for mppicDenseFoam the third entry is the gas's pRef)
+        suffix = ("_%s" % packing if packing else "") + \
             ("_%dcells" % cells if cells else "")
         if solver == "ours":
             case = ours_case(GRAN, "ours_granularSedimentation" + suffix,
-                             cells=cells)
+                             cells=cells, pRef=packing)
             wall, cpu = timed(case, "mppicDenseFoam")
         else:
             case = mppic_case(GRAN, "MPPICFoam_granularSedimentation" + suffix,
@@ -432,22 +444,27 @@ def main():
         for solver, label in (("ours", "mppicDenseFoam"), ("MPPICFoam", "MPPICFoam")):
             n1, n2 = steps[solver]
             t, own = {}, None
+            cases = {}
             for n in (n1, n2):
                 name = "%s_cost_%s_%d" % (solver, prob["tutorial"], n)
                 if solver == "ours":
-                    case = ours_case(prob, name, nParcels=N,
-                                     endTime=n*prob["dt"], noOutput=True)
+                    cases[n] = ours_case(prob, name, nParcels=N,
+                                         endTime=n*prob["dt"], noOutput=True)
                 else:
-                    case = mppic_case(prob, name, nParcels=N,
-                                      endTime=n*prob["dt"], noOutput=True)
-                app = "mppicDenseFoam" if solver == "ours" else "MPPICFoam"
-                t[n] = min((timed(case, app) for _ in range(repeats[solver])),
-                           key=lambda wc: wc[1])
-                if solver == "ours" and n == n2:
-                    with open(os.path.join(case, "log.mppicDenseFoam")) as f:
-                        m = re.search(r"parcel work\s+(\S+) ns per parcel-step",
-                                      f.read())
-                    own = float(m.group(1)) if m else None
+                    cases[n] = mppic_case(prob, name, nParcels=N,
+                                          endTime=n*prob["dt"], noOutput=True)
+            # the two lengths in turn, so that a spell of load on the
+            # shared machine falls on both
+            app = "mppicDenseFoam" if solver == "ours" else "MPPICFoam"
+            for _ in range(repeats[solver]):
+                for n in (n1, n2):
+                    wc = timed(cases[n], app)
+                    t[n] = min(t.get(n, wc), wc, key=lambda w: w[1])
+            if solver == "ours":
+                with open(os.path.join(cases[n2], "log.mppicDenseFoam")) as f:
+                    m = re.search(r"parcel work\s+(\S+) ns per parcel-step",
+                                  f.read())
+                own = float(m.group(1)) if m else None
             wStep = (t[n2][0] - t[n1][0])/(n2 - n1)
             cStep = (t[n2][1] - t[n1][1])/(n2 - n1)
             cost.append(dict(problem=prob["tutorial"], solver=label,
@@ -478,7 +495,7 @@ d 2 mm, gas rho 1 and mu 2e-2, g 9, dt 2e-3 / 1e-3 s, end times 4 s / 5 s.
 | | mppicDenseFoam (paper's scheme) | MPPICFoam v1912 (validation/peer/MPPICFoam/) |
 |---|---|---|
 | dimensions | 1D column grid | 3D solver on a (1 N 1) blockMesh with `empty` sides: 1-D gas and cloud ("Solving 1-D cloud"); `symmetry` sides (as v1912's column tutorial) give the same slug velocity to 8 digits |
-| gas | adiabatic perfect gas, p_ref 1e5, gamma 1.4 (compressible, nearly incompressible here); no gas viscous stress | incompressible, rho 1, nu 0.02 (laminar viscous stress kept, negligible in 1D); PIMPLE, 1 outer, 2 pressure correctors |
+| gas | adiabatic perfect gas, p_ref 1e5, gamma 1.4; no gas viscous stress. Compressible enough to matter for the granular slab: the gas pressure carries the slab's weight (900 Pa), and the slab falls 0.3% faster than with an incompressible gas (200 cells, 1-2 s). The rows 'pRef 1e7' take a gas incompressible to 1e-4, as MPPICFoam's and the drift-flux solution's | incompressible, rho 1, nu 0.02 (laminar viscous stress kept, negligible in 1D); PIMPLE, 1 outer, 2 pressure correctors |
 | pressure on particles | particles feel -grad p/rho_s ([15], [35]) | no pressure-gradient force: the gas takes the whole grad p; buoyancy through the gravity force m g (1 - rho_G/rho_s) |
 | drag | [6] without the Re term: D = D_s eps^-2.65 | `WenYuDrag`: D = D_s (1 + 0.15 (eps Re)^0.687) eps^-3.65. On particles without a grad p force the extra eps^-1 gives the same equilibrium slip, eps^3.65 g b/D_s, as the paper's law with grad p: the same drift flux. The 0.15 (eps Re)^0.687 term (+0.6% drag at Re = rho_G w d/mu = 0.01) cannot be switched off; the column "analytic, own law" gives the drift-flux values with it. `ErgunWenYuDrag` switches to Ergun below eps 0.8, i.e. exactly at the slab's theta 0.2; `PlessisMasliyahDrag` has a different voidage function |
 | drag coupling | implicit, gas and particles solved together ([34]-[36], [A1]-[A6]) | particle velocity implicit (Euler) with the gas velocity of the last step; semi-implicit momentum source in the gas |
@@ -540,19 +557,23 @@ def report(quick, acc, runs, bed, cost, total, refs):
     for r in acc:
         byq.setdefault((r["problem"], r["quantity"]), {})[r["solver"]] = r
     for (p, q), d in byq.items():
-        o = d.get("mppicDenseFoam")
-        for s, r in d.items():
-            if s == "mppicDenseFoam" or o is None or r["error"] is None or not o["error"]:
+        for so, o in d.items():
+            if not so.startswith("mppicDenseFoam") or not o["error"]:
                 continue
-            own = ""
-            if r.get("errorOwnLaw") is not None and o.get("errorOwnLaw"):
-                own = " (%.2f)" % (abs(r["errorOwnLaw"])/abs(o["errorOwnLaw"]))
-            weighted = ""
-            if r.get("errorWeightedMm") is not None and o.get("errorWeightedMm"):
-                weighted = "; against the exact edge in each solver's weighting %.2f" % (
-                    abs(r["errorWeightedMm"])/abs(o["errorWeightedMm"]))
-            lines.append("- %s, %s, %s: %.2f%s%s" % (
-                p, q, s, abs(r["error"])/abs(o["error"]), own, weighted))
+            for s, r in d.items():
+                if s.startswith("mppicDenseFoam") or r["error"] is None:
+                    continue
+                own = ""
+                if r.get("errorOwnLaw") is not None and o.get("errorOwnLaw"):
+                    own = " (%.2f)" % (abs(r["errorOwnLaw"])/abs(o["errorOwnLaw"]))
+                weighted = ""
+                if r.get("errorWeightedMm") is not None and \
+                        o.get("errorWeightedMm") is not None:
+                    weighted = ("; against the exact edge in each solver's "
+                                "weighting %+.2f vs %+.2f mm" % (
+                                    r["errorWeightedMm"], o["errorWeightedMm"]))
+                lines.append("- %s, %s, %s vs %s: %.2f%s%s" % (
+                    p, q, s, so, abs(r["error"])/abs(o["error"]), own, weighted))
 
     lines += ["", "## Run time of the accuracy runs", "",
               "Wall and CPU time of the solver (start-up and output included); "
@@ -569,7 +590,7 @@ def report(quick, acc, runs, bed, cost, total, refs):
     for p in ("dispersedSlug", "granularSedimentation"):
         for r in runs:
             o = [q for q in runs if q["problem"] == p and q["solver"] == "ours"
-                 and q["cells"] == r["cells"]]
+                 and q["variant"] == "mppicDenseFoam" and q["cells"] == r["cells"]]
             if r["problem"] == p and r["solver"] != "ours" and o:
                 lines.append("- %s, %s, %d cells: wall %.1fx, CPU %.1fx" % (
                     p, r["variant"], r["cells"], r["wallTime"]/o[0]["wallTime"],
