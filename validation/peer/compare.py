@@ -375,17 +375,17 @@ def main():
                      ("ours", "mppicDenseFoam", None, REFINED),
                      ("ours", STIFF_LABEL, STIFF_GAS, REFINED),
                      ("MPPICFoam", "MPPICFoam", None, REFINED)]
-    for solver, label, packing, cells in variants:
-        # (for mppicDenseFoam the third entry is the gas's pRef)
-        suffix = ("_%s" % packing if packing else "") + \
+    for solver, label, option, cells in variants:
+        # option: MPPICFoam's packing model, or mppicDenseFoam's gas pRef
+        suffix = ("_%s" % option if option else "") + \
             ("_%dcells" % cells if cells else "")
         if solver == "ours":
             case = ours_case(GRAN, "ours_granularSedimentation" + suffix,
-                             cells=cells, pRef=packing)
+                             cells=cells, pRef=option)
             wall, cpu = timed(case, "mppicDenseFoam")
         else:
             case = mppic_case(GRAN, "MPPICFoam_granularSedimentation" + suffix,
-                              packing=packing, cells=cells)
+                              packing=option, cells=cells)
             wall, cpu = timed(case, "MPPICFoam")
         add_run(GRAN, solver, label, case, wall, cpu, cells)
         m = measure_granular(case, solver)

@@ -105,6 +105,23 @@ __attribute__((always_inline)) inline void locateUniform
 }
 
 
+using Foam::mppic1D::scalarLanes;
+
+typedef int64_t int64Lanes __attribute__((vector_size(8*sizeof(int64_t))));
+
+// |y| in lanes: the sign bit cleared (one instruction; -0 becomes +0, which
+// the largest speed cannot tell from -0)
+__attribute__((always_inline)) inline scalarLanes magLanes(const scalarLanes y)
+{
+    int64Lanes b;
+    std::memcpy(&b, &y, sizeof(b));
+    b &= INT64_MAX;
+    scalarLanes r;
+    std::memcpy(&r, &b, sizeof(r));
+    return r;
+}
+
+
 // The loop of moveUniform, for one species or several (without the
 // branch on the species inside the loop, which would stop vectorisation)
 template<bool MultiSpecies, bool Interpolate>
@@ -201,7 +218,6 @@ __attribute__((always_inline)) inline void moveUniformLoop
     // Segment and weight of x^{n+1}, the largest speed in eight lanes
     // (GCC vector type: no reduction order), the next x~
     locateUniform<false>(m, x, v, N, lo, hi, xc0, rdx, dt, kNew, wNew);
-    using Foam::mppic1D::scalarLanes;
     scalarLanes vm;
     std::memcpy(&vm, vMax, sizeof(scalarLanes));
     label j8 = 0;
@@ -209,8 +225,7 @@ __attribute__((always_inline)) inline void moveUniformLoop
     {
         scalarLanes vl;
         std::memcpy(&vl, v + j8, sizeof(scalarLanes));
-        const scalarLanes av = vl < 0 ? -vl : vl;
-        vm = av > vm ? av : vm;
+        vm = magLanes(vl) > vm ? magLanes(vl) : vm;
     }
     for (; j8 < m; ++j8)
     {
@@ -219,23 +234,6 @@ __attribute__((always_inline)) inline void moveUniformLoop
     }
     std::memcpy(vMax, &vm, sizeof(scalarLanes));
     locateUniform<true>(m, x, v, N, lo, hi, xc0, rdx, dt, kNext, wNext);
-}
-
-
-using Foam::mppic1D::scalarLanes;
-
-typedef int64_t int64Lanes __attribute__((vector_size(8*sizeof(int64_t))));
-
-// |y| in lanes: the sign bit cleared (one instruction; -0 becomes +0, which
-// the largest speed cannot tell from -0)
-__attribute__((always_inline)) inline scalarLanes magLanes(const scalarLanes y)
-{
-    int64Lanes b;
-    std::memcpy(&b, &y, sizeof(b));
-    b &= INT64_MAX;
-    scalarLanes r;
-    std::memcpy(&r, &b, sizeof(r));
-    return r;
 }
 
 

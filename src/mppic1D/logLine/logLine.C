@@ -126,14 +126,4 @@ Foam::mppic1D::logLine& Foam::mppic1D::logLine::operator<<(const double x)
 }
 
 
-Foam::mppic1D::logLine& Foam::mppic1D::logLine::operator<<(const label i)
-{
-    if (size_ + 24 < capacity)
-    {
-        size_ += std::snprintf(text_ + size_, 24, "%ld", long(i));
-    }
-    return *this;
-}
-
-
 // ************************************************************************* //

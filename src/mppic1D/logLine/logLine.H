@@ -36,7 +36,6 @@ SourceFiles
 #define mppic1D_logLine_H
 
 #include "scalar.H"
-#include "label.H"
 #include "OSstream.H"
 
 namespace Foam
@@ -86,7 +85,6 @@ public:
 
         logLine& operator<<(const char* s);
         logLine& operator<<(const double x);
-        logLine& operator<<(const label i);
 };
 
 

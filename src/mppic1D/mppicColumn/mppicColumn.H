@@ -216,11 +216,9 @@ private:
             scalar residual_;
 
             //- Largest parcel speed after the step [m/s]
+            //  (GREAT before the first: a bound on every parcel's speed,
+            //  which fusedParcelKernel takes)
             scalar maxParcelSpeed_;
-
-            //- A bound on every parcel's speed: maxParcelSpeed_ after a
-            //  move, GREAT before the first (for fusedParcelKernel)
-            scalar speedBound_;
 
             //- True when the start time held parcels to restart from
             bool restarted_;

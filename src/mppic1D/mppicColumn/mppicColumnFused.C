@@ -231,7 +231,7 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
         MultiSpecies ? id : nullptr,
         interp ? accLo_.cdata() : nullptr,
         interp ? accHi_.cdata() : nullptr,
-        -1, speedBound_
+        -1, maxParcelSpeed_
     };
     const label nChunks = (n + chunkSize - 1)/chunkSize;
     const bool codesKnown = Move && chunkCodesValid_;
@@ -366,7 +366,6 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
     thetaNew.finish();
     maxParcelSpeed_ =
         returnReduce(*std::max_element(vMax, vMax + 8), maxOp<scalar>());
-    speedBound_ = maxParcelSpeed_;
 
     if (transferDue() && transferParcels())
     {

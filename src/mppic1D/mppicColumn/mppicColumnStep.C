@@ -629,7 +629,6 @@ void Foam::mppic1D::mppicColumn::moveParcels(const scalar dt)
     thetaNew.finish();
 
     maxParcelSpeed_ = returnReduce(vMax, maxOp<scalar>());
-    speedBound_ = maxParcelSpeed_;
 
     if (transferDue() && transferParcels())
     {
