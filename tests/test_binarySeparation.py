@@ -29,9 +29,8 @@ def conservation(case, name):
 
 def test_fronts():
     case = testlib.copy_case("binarySeparation", "binarySeparationFronts")
-    ctrl = os.path.join(case, "system", "controlDict")
-    testlib.set_entry(ctrl, "endTime", 4)
-    testlib.set_entry(ctrl, "writeInterval", 0.05)
+    testlib.set_entries(os.path.join(case, "system", "controlDict"),
+                        {"endTime": 4, "writeInterval": 0.05})
     testlib.run(case, "blockMesh")
     testlib.run(case, "mppicDenseFoam")
     ref = driftflux.binary_separation_reference()
@@ -54,8 +53,8 @@ def test_fronts():
 
 def test_separated():
     case = testlib.copy_case("binarySeparation", "binarySeparation30s")
-    testlib.set_entry(os.path.join(case, "system", "controlDict"),
-                      "writeInterval", 5)
+    testlib.set_entries(os.path.join(case, "system", "controlDict"),
+                        {"writeInterval": 5})
     testlib.run(case, "blockMesh")
     testlib.run(case, "mppicDenseFoam")
     f = bs.measure_final(case, 30)

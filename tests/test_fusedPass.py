@@ -25,7 +25,7 @@ import re
 import numpy as np
 
 import testlib
-from testlib import check, set_entry
+from testlib import check, set_entries, add_entries, get_entry, keywords
 import foamio
 
 END = 1.0
@@ -33,13 +33,12 @@ END = 1.0
 
 def prepare(tutorial, name, fused, edit=None):
     case = testlib.copy_case(tutorial, name)
-    ctrl = os.path.join(case, "system", "controlDict")
-    set_entry(ctrl, "endTime", END)
-    set_entry(ctrl, "writeInterval", END)
+    set_entries(os.path.join(case, "system", "controlDict"),
+                {"endTime": END, "writeInterval": END})
     if edit:
         edit(case)
-    with open(os.path.join(case, "constant", "cloudProperties"), "a") as f:
-        f.write("\nfusedParcelPass %s;\n" % ("true" if fused else "false"))
+    add_entries(os.path.join(case, "constant", "cloudProperties"),
+                {"fusedParcelPass": fused})
     if os.path.exists(os.path.join(case, "column.geo")):
         testlib.run(case, "gmsh", "-3", "column.geo", "-o", "column.msh")
         testlib.run(case, "gmshToFoam", "column.msh")
@@ -57,41 +56,21 @@ def pass_line(out):
 def two_sets(case):
     """The slug as two sets of one species: 250 parcels of 47746 particles
     over 0.5-0.75 m and 125 of 95492 over 0.75-1 m (theta 0.2 in both)."""
-    cp = os.path.join(case, "constant", "cloudProperties")
-    with open(cp) as f:
-        text = f.read()
-    start = text.index("injection")
-    text = text[:start] + """injection
-{
-    lower
-    {
-        species     particles;
-        nParcels    250;
-        start       0.5;
-        end         0.75;
-        nParticle   47746;
-    }
-    upper
-    {
-        species     particles;
-        nParcels    125;
-        start       0.75;
-        end         1.0;
-        nParticle   95492;
-    }
-}
-"""
-    with open(cp, "w") as f:
-        f.write(text)
+    set_entries(os.path.join(case, "constant", "cloudProperties"),
+                {"injection": {
+                    "lower": {"species": "particles", "nParcels": 250,
+                              "start": 0.5, "end": 0.75, "nParticle": 47746},
+                    "upper": {"species": "particles", "nParcels": 125,
+                              "start": 0.75, "end": 1.0,
+                              "nParticle": 95492}}})
 
 
 def sparse_stress(case):
     """Ps 500 with stressInterpolation sparse (the kernel's interpolated
     stress acceleration)."""
     cp = os.path.join(case, "constant", "cloudProperties")
-    set_entry(cp, "Ps", 500)
-    with open(cp, "a") as f:
-        f.write("\nstressInterpolation sparse;\n")
+    set_entries(cp, {"solidsStress/Ps": 500})
+    add_entries(cp, {"stressInterpolation": "sparse"})
 
 
 def dense(case, factor=100):
@@ -99,14 +78,12 @@ def dense(case, factor=100):
     particles (the same theta): most chunks then lie in one segment and
     the kernel's one-loop path moves them."""
     cp = os.path.join(case, "constant", "cloudProperties")
-    with open(cp) as f:
-        text = f.read()
-    text = re.sub(r"(nParcels\s+)(\d+)",
-                  lambda m: m.group(1) + str(int(m.group(2))*factor), text)
-    text = re.sub(r"(nParticle\s+)([\d.eE+-]+)",
-                  lambda m: m.group(1) + repr(float(m.group(2))/factor), text)
-    with open(cp, "w") as f:
-        f.write(text)
+    new = {}
+    for s in keywords(cp, "injection"):
+        k = "injection/%s/" % s
+        new[k + "nParcels"] = int(get_entry(cp, k + "nParcels"))*factor
+        new[k + "nParticle"] = float(get_entry(cp, k + "nParticle"))/factor
+    set_entries(cp, new)
 
 
 def free_fall_dense(case):
@@ -116,18 +93,12 @@ def free_fall_dense(case):
     cross the wall within a step (the one-loop path away from the walls
     must find them and reflect them as moveReflect does)."""
     dense(case)
-    cp = os.path.join(case, "constant", "cloudProperties")
-    with open(cp) as f:
-        text = f.read()
-    text = re.sub(r"(?ms)^drag\s*\{.*?^\}", "drag\n{\n    type none;\n}", text)
-    text = re.sub(r"(?ms)^solidsStress\s*\{.*?^\}",
-                  "solidsStress\n{\n    type none;\n}", text)
-    with open(cp, "w") as f:
-        f.write(text)
-    set_entry(os.path.join(case, "system", "controlDict"), "deltaT", 2e-3)
-    set_entry(os.path.join(case, "system", "controlDict"), "endTime", 0.34)
-    set_entry(os.path.join(case, "system", "controlDict"), "writeInterval", 0.34)
-    set_entry(os.path.join(case, "system", "blockMeshDict"), "nCells", 200)
+    set_entries(os.path.join(case, "constant", "cloudProperties"),
+                {"drag": {"type": "none"}, "solidsStress": {"type": "none"}})
+    set_entries(os.path.join(case, "system", "controlDict"),
+                {"deltaT": 2e-3, "endTime": 0.34, "writeInterval": 0.34})
+    set_entries(os.path.join(case, "system", "blockMeshDict"),
+                {"nCells": 200})
 
 
 def one_loop_share(out):
@@ -175,9 +146,10 @@ def compare(tutorial, label, edit=None, expect="fused", one_loop=None,
 def reason(sizes, expect):
     """The tertiary mixture runs a few steps; its log says why two passes."""
     case = testlib.copy_case("tertiarySettling", "tertiary_" + sizes)
-    set_entry(os.path.join(case, "constant", "cloudProperties"), "sizes",
-              sizes)
-    set_entry(os.path.join(case, "system", "controlDict"), "endTime", 0.05)
+    testlib.set_selectors(os.path.join(case, "constant", "cloudProperties"),
+                          {"sizes": sizes})
+    set_entries(os.path.join(case, "system", "controlDict"),
+                {"endTime": 0.05})
     testlib.run(case, "blockMesh")
     rc, out = testlib.run(case, "mppicDenseFoam")
     line = pass_line(out)

@@ -56,10 +56,10 @@ def measures(case):
     out = {}
     for t in (2.0, 5.0):
         x, a = foamio.profile(case, t)
-        out["A%g" % t] = stability.level_from_top(x, a, 0.1)
+        out["A%g" % t] = foamio.level_from_top(x, a, 0.1)
     x, a = foamio.profile(case, 60)
     out["wall"] = a[0]
-    out["level"] = stability.level_from_bottom(x, a, 0.35)
+    out["level"] = foamio.bed_top(x, a, 0.35)
     p = foamio.parcels(case, 60)
     out["v"] = np.abs(p["U"][:, 1])
     out["x"] = p["axialPosition"]
@@ -116,7 +116,7 @@ def main():
     # levitate above the bed top are listed (a known artefact, DESIGN.md:
     # with P_s > 0 single parcels levitate above a bed top)
     x, a = foamio.profile(g, 60)
-    top = stability.level_from_bottom(x, a, 0.1)
+    top = foamio.bed_top(x, a, 0.1)
     bed = mg["x"] < top
     vb = mg["v"][bed].max()
     fast = np.nonzero(mg["v"] >= 1e-4)[0]

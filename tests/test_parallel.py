@@ -43,11 +43,10 @@ def header(cls, obj):
 
 def prepare(name, endTime, cloud=None, cut=None, dt=None):
     case = testlib.copy_case("granularSedimentation", name)
-    ctrl = os.path.join(case, "system", "controlDict")
-    testlib.set_entry(ctrl, "endTime", endTime)
-    testlib.set_entry(ctrl, "writeInterval", 5)
+    times = {"endTime": endTime, "writeInterval": 5}
     if dt:
-        testlib.set_entry(ctrl, "deltaT", dt)
+        times["deltaT"] = dt
+    testlib.set_entries(os.path.join(case, "system", "controlDict"), times)
     if cloud:
         with open(os.path.join(case, "constant", "cloudProperties"), "w") as f:
             f.write(header("dictionary", "cloudProperties") + cloud)
@@ -133,7 +132,8 @@ def main():
     r = prepare("parRestart", 5)
     testlib.run(r, "decomposePar", "-force")
     testlib.run(r, *MPIRUN, "mppicDenseFoam", "-parallel", log="log.part1")
-    testlib.set_entry(os.path.join(r, "system", "controlDict"), "endTime", 10)
+    testlib.set_entries(os.path.join(r, "system", "controlDict"),
+                        {"endTime": 10})
     testlib.run(r, *MPIRUN, "mppicDenseFoam", "-parallel", log="log.part2")
     same = all(
         filecmp.cmp(os.path.join(p, "processor%d" % i, "10", f),

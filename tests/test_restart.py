@@ -44,22 +44,18 @@ DIVIDER = "// ******************************************************************
 def setup(name, end, write):
     """Granular sedimentation tutorial, meshed, no function objects."""
     case = testlib.copy_case("granularSedimentation", name)
-    ctrl = os.path.join(case, "system", "controlDict")
-    with open(ctrl) as f:
-        text = f.read()
-    text = re.sub(r"(?ms)^functions\s*\{.*?^\}", "", text)
-    with open(ctrl, "w") as f:
-        f.write(text)
+    testlib.remove_entries(os.path.join(case, "system", "controlDict"),
+                           "functions")
     set_times(case, end, write)
     testlib.run(case, "blockMesh")
     return case
 
 
 def set_times(case, end, write):
-    ctrl = os.path.join(case, "system", "controlDict")
-    testlib.set_entry(ctrl, "endTime", "%.12g" % end)
-    testlib.set_entry(ctrl, "writeInterval", "%.12g" % write)
-    testlib.set_entry(ctrl, "writeControl", "runTime")
+    testlib.set_entries(os.path.join(case, "system", "controlDict"),
+                        {"endTime": "%.12g" % end,
+                         "writeInterval": "%.12g" % write,
+                         "writeControl": "runTime"})
 
 
 def clone(src, name, upto=None, exclude=()):
@@ -327,9 +323,9 @@ def test_dense():
     path sums theta in lanes; a restart recomputes theta from the parcels
     by thetaRunSum, which must give the same bits."""
     full = setup("restartDense", 2, 1)
-    cp = os.path.join(full, "constant", "cloudProperties")
-    testlib.set_entry(cp, "nParcels", 50000)
-    testlib.set_entry(cp, "nParticle", 477.46)
+    testlib.set_entries(os.path.join(full, "constant", "cloudProperties"),
+                        {"injection/slug/nParcels": 50000,
+                         "injection/slug/nParticle": 477.46})
     testlib.run(full, "mppicDenseFoam")
     case = clone(full, "restartDenseFrom", upto=1)
     rc, out = testlib.run(case, "mppicDenseFoam", log="log.restart")

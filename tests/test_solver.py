@@ -21,24 +21,18 @@ import testlib
 from testlib import check
 import foamio
 import driftflux
+import dispersedSlug
 
 
 conservation = testlib.check_conservation
-
-
-def centroid(case, t):
-    x, a = foamio.profile(case, t)
-    return (a*x).sum()/a.sum()
 
 
 def test_slug():
     case = testlib.copy_case("dispersedSlug")
     testlib.run(case, "blockMesh")
     testlib.run(case, "mppicDenseFoam")
-    # The theta-weighted centroid moves with the slug: S reproduces linear
-    # fields, so it is the parcels' mean position while the slug is clear
-    # of the walls (t >= 2 s: the top edge has left the top wall)
-    v = (centroid(case, 2) - centroid(case, 4))/2
+    # The theta-weighted centroid from 2 to 4 s (validation/dispersedSlug.py)
+    v = dispersedSlug.fall_velocity(case)
     ref = driftflux.slug_fall_speed()
     err = v/ref - 1
     # 0.5%: the issue's tolerance and the paper's own error (0.0991 vs 0.1)
@@ -109,14 +103,14 @@ def test_granular():
     dx = 1.0/50
     for t in (2, 5):
         x, a = foamio.profile(case, t)
-        xa = gs.level_from_top(x, a, 0.1)
+        xa = foamio.level_from_top(x, a, 0.1)
         ref = driftflux.sedimentation_fronts(t).x_a
         check("granular.A%ds" % t, abs(xa - ref) < dx,
               "(%.4f m vs drift flux %.4f m)" % (xa, ref))
     x, a = foamio.profile(case, 2)
-    xa = gs.level_from_top(x, a, 0.1)
+    xa = foamio.level_from_top(x, a, 0.1)
     for frac in (0.75, 0.1):
-        got = gs.level_from_bottom(x, a, frac*0.2, xa - 0.05)
+        got = gs.fan_level(x, a, frac*0.2, xa - 0.05)
         ref = gs.analytic_level(2, frac*0.2)
         check("granular.lowerProfile%.2f" % frac, abs(got - ref) < dx,
               "(theta %.3f level at 2 s: %.4f m vs [54] %.4f m)"
@@ -127,9 +121,9 @@ def test_restart(full):
     case = testlib.copy_case("dispersedSlug", "dispersedSlugRestart")
     ctrl = os.path.join(case, "system", "controlDict")
     testlib.run(case, "blockMesh")
-    testlib.set_entry(ctrl, "endTime", 2)
+    testlib.set_entries(ctrl, {"endTime": 2})
     testlib.run(case, "mppicDenseFoam", log="log.part1")
-    testlib.set_entry(ctrl, "endTime", 4)
+    testlib.set_entries(ctrl, {"endTime": 4})
     testlib.run(case, "mppicDenseFoam", log="log.part2")
     same = []
     for rel in ("alpha.particles", "alphaRho.air", "alphaRhoUf.air", "p",

@@ -32,8 +32,10 @@ C_M = sw.C_M  # 29.52 m/s, Wallis with gas inertia
 
 def run_case(cells, dt, name):
     case = testlib.copy_case("soundWave", name)
-    testlib.set_entry(os.path.join(case, "system", "blockMeshDict"), "nCells", cells)
-    testlib.set_entry(os.path.join(case, "system", "controlDict"), "deltaT", "%.17g" % dt)
+    testlib.set_entries(os.path.join(case, "system", "blockMeshDict"),
+                        {"nCells": cells})
+    testlib.set_entries(os.path.join(case, "system", "controlDict"),
+                        {"deltaT": "%.17g" % dt})
     sw.set_probes(case, cells)
     testlib.run(case, "blockMesh")
     testlib.run(case, "mppicDenseFoam")

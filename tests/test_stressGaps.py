@@ -17,33 +17,35 @@ artefact):
 import os
 
 import testlib
-from testlib import check, set_entry
+from testlib import check, set_entries, add_entries
 import foamio
+import stability
 
 WARNING = "empty segment(s) between occupied ones carry a solids-stress jump"
 
 
 def run(name, ps=5, n=500, cells=50, end=60.0, write=10.0, force="face"):
     case = testlib.copy_case("granularSedimentation", "gaps_" + name)
-    set_entry(os.path.join(case, "system", "blockMeshDict"), "nCells", cells)
+    set_entries(os.path.join(case, "system", "blockMeshDict"),
+                {"nCells": cells})
     cp = os.path.join(case, "constant", "cloudProperties")
-    set_entry(cp, "Ps", ps)
-    set_entry(cp, "nParcels", n)
-    set_entry(cp, "nParticle", 47746.0*500/n)
-    with open(cp, "a") as f:
-        f.write("\nstressInterpolation %s;\n" % force)
-    ctrl = os.path.join(case, "system", "controlDict")
-    set_entry(ctrl, "endTime", end)
-    set_entry(ctrl, "writeInterval", write)
+    set_entries(cp, {"solidsStress/Ps": ps, "injection/slug/nParcels": n,
+                     "injection/slug/nParticle": 47746.0*500/n})
+    add_entries(cp, {"stressInterpolation": force})
+    set_entries(os.path.join(case, "system", "controlDict"),
+                {"endTime": end, "writeInterval": write})
     testlib.run(case, "blockMesh")
     rc, out = testlib.run(case, "mppicDenseFoam")
     return case, out.count(WARNING)
 
 
 def main():
-    wall_ref = 0.44175      # static bed at Ps 500, sampled by the hats
     case, n = run("Ps500_face", ps=500)
     x, a = foamio.profile(case, 60)
+    # the wall cell of the static bed at Ps 500 (validation/stability.py:
+    # the stress balance [7] sampled by the solver's hat weights)
+    wall_ref = stability.hat_sampled(
+        case, lambda z: stability.bed_profile(z, 0.1, 500, 0.7))[1][0]
     check("stressGaps.Ps500.face.warned", n > 0,
           "(%d warning(s); wall theta %.4f, static bed %.4f)"
           % (n, a[0], wall_ref))

@@ -32,9 +32,8 @@ def conservation(case, name):
 
 def test_interfaces():
     case = testlib.copy_case("tertiarySettling", "tertiarySettlingA")
-    ctrl = os.path.join(case, "system", "controlDict")
-    testlib.set_entry(ctrl, "endTime", 140)
-    testlib.set_entry(ctrl, "writeInterval", 2)
+    testlib.set_entries(os.path.join(case, "system", "controlDict"),
+                        {"endTime": 140, "writeInterval": 2})
     testlib.run(case, "blockMesh")
     testlib.run(case, "mppicDenseFoam")
     ref = driftflux.davies_interfaces("A")
@@ -64,12 +63,10 @@ def test_distributed_selection():
     """Allrun's selection (sizes distributed): the injected radii span each
     grade's range, the volume fractions stay those of table 7."""
     case = testlib.copy_case("tertiarySettling", "tertiarySettlingDist")
-    cloud = os.path.join(case, "constant", "cloudProperties")
-    testlib.set_entry(cloud, "sizes", "distributed")
-    testlib.set_entry(cloud, "daviesCase", "C")
-    ctrl = os.path.join(case, "system", "controlDict")
-    testlib.set_entry(ctrl, "endTime", 0.01)
-    testlib.set_entry(ctrl, "writeInterval", 0.01)
+    testlib.set_selectors(os.path.join(case, "constant", "cloudProperties"),
+                          {"sizes": "distributed", "daviesCase": "C"})
+    testlib.set_entries(os.path.join(case, "system", "controlDict"),
+                        {"endTime": 0.01, "writeInterval": 0.01})
     testlib.run(case, "blockMesh")
     testlib.run(case, "mppicDenseFoam")
     p = foamio.parcels(case, 0)

@@ -11,7 +11,8 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "validation"))
-from caselib import set_entry  # noqa: E402,F401
+from caselib import (set_entries, set_entry, add_entries,  # noqa: E402,F401
+                     remove_entries, set_selectors, get_entry, keywords)
 SCRATCH = os.path.join(ROOT, "build", "tests")
 
 _failures = []
@@ -63,9 +64,7 @@ def conserved(case, column=(0.0, 1.0)):
     import numpy as np
     import foamio
     times = foamio.times(case)
-    run(case, "postProcess", "-func", "writeCellVolumes", "-time", times[0],
-        log="log.writeCellVolumes")
-    vol = foamio.read_field(os.path.join(case, times[0], "V"))
+    vol = foamio.cell_volumes(case)
 
     def gas(t):
         a = foamio.read_field(os.path.join(case, t, "alphaRho.air"), vol.size)

@@ -76,22 +76,17 @@ def balanced_decomposition(case, ncells, ranks):
 
 def setup(name, ncells, nparcels, steps, dt=1e-3, fused=True):
     case = caselib.copy_case("granularSedimentation", name)
-    with open(os.path.join(case, "constant", "cloudProperties"), "a") as f:
-        f.write("\nfusedParcelPass %s;\n" % ("true" if fused else "false"))
-    caselib.set_entry(os.path.join(case, "system", "blockMeshDict"),
-                      "nCells", ncells)
     cp = os.path.join(case, "constant", "cloudProperties")
-    caselib.set_entry(cp, "nParcels", nparcels)
-    caselib.set_entry(cp, "nParticle", 47746.0*500/nparcels)
+    caselib.add_entries(cp, {"fusedParcelPass": fused})
+    caselib.set_entries(cp, {"injection/slug/nParcels": nparcels,
+                             "injection/slug/nParticle": 47746.0*500/nparcels})
+    caselib.set_entries(os.path.join(case, "system", "blockMeshDict"),
+                        {"nCells": ncells})
     ctrl = os.path.join(case, "system", "controlDict")
-    caselib.set_entry(ctrl, "deltaT", dt)
-    caselib.set_entry(ctrl, "endTime", steps*dt)
-    caselib.set_entry(ctrl, "writeInterval", 1e6)
-    caselib.set_entry(ctrl, "writeFormat", "binary")
-    with open(ctrl) as f:
-        text = f.read()
-    with open(ctrl, "w") as f:
-        f.write(text.replace("#includeFunc singleGraph", ""))
+    caselib.set_entries(ctrl, {"deltaT": dt, "endTime": steps*dt,
+                               "writeInterval": 1e6, "writeFormat": "binary"})
+    # no singleGraph: only the solver is timed
+    caselib.remove_entries(ctrl, "functions")
     caselib.run(case, "blockMesh")
     return case
 

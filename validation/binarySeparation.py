@@ -51,7 +51,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import driftflux  # noqa: E402
 import foamio  # noqa: E402
-from caselib import set_entry, solver_time, top_crossing  # noqa: E402
+from caselib import get_entry, set_entries, solver_time  # noqa: E402
 
 SCRATCH = os.path.join(ROOT, "build", "validation", "binarySeparation")
 RESULTS = os.path.join(HERE, "results")
@@ -90,28 +90,31 @@ def prepare(dst, end_time=None, write_interval=None, tutorial=TUTORIAL):
     shutil.rmtree(dst, ignore_errors=True)
     shutil.copytree(tutorial, dst, ignore=shutil.ignore_patterns(
         "[0-9]*", "log.*", "postProcessing", "VTK", "polyMesh"))
-    ctrl = os.path.join(dst, "system", "controlDict")
+    times = {}
     if end_time is not None:
-        set_entry(ctrl, "endTime", end_time)
+        times["endTime"] = end_time
     if write_interval is not None:
-        set_entry(ctrl, "writeInterval", write_interval)
+        times["writeInterval"] = write_interval
+    if times:
+        set_entries(os.path.join(dst, "system", "controlDict"), times)
     return dst
 
 
 def refine(case, cells, parcels):
     """Set the number of cells and of parcels per species (same particle
     volume: nParticle scaled by 250/parcels)."""
-    import re
-    set_entry(os.path.join(case, "system", "blockMeshDict"), "nCells", cells)
+    set_entries(os.path.join(case, "system", "blockMeshDict"), {"nCells": cells})
     path = os.path.join(case, "constant", "cloudProperties")
-    with open(path) as f:
-        text = f.read()
-    text = re.sub(r"nParcels(\s+)250;", r"nParcels\g<1>%d;" % parcels, text)
-    text = re.sub(r"nParticle(\s+)(\d+);",
-                  lambda m: "nParticle%s%.10g;" % (m.group(1), float(m.group(2))*250/parcels),
-                  text)
-    with open(path, "w") as f:
-        f.write(text)
+    new = {}
+    for s in ("small", "large"):
+        k = "injection/%s/" % s
+        if int(get_entry(path, k + "nParcels")) != 250:
+            raise ValueError("%s: %snParcels is not the tutorial's 250"
+                             % (path, k))
+        new[k + "nParcels"] = parcels
+        new[k + "nParticle"] = "%.10g" % (float(get_entry(path, k + "nParticle"))
+                                         *250/parcels)
+    set_entries(path, new)
     return case
 
 
@@ -137,17 +140,6 @@ def run_cases(cases):
     return walls
 
 
-def bottom_crossing(x, v, level):
-    """Lowest position where v rises through level (scanning up)."""
-    idx = np.nonzero(v >= level)[0]
-    if idx.size == 0:
-        return None
-    i = idx[0]
-    if i == 0:
-        return float(x[0])
-    return float(x[i - 1] + (x[i] - x[i - 1])*(level - v[i - 1])/(v[i] - v[i - 1]))
-
-
 def fit_speed(ts, xs):
     """Least-squares slope of x(t) [m/s] and the rms residual [m]."""
     ts, xs = np.asarray(ts), np.asarray(xs)
@@ -165,7 +157,8 @@ def front_track(case, field, level, window, edge="top"):
     ts, xs = [], []
     for t in times_in(case, window):
         x, v = foamio.profile(case, t, field)
-        p = top_crossing(x, v, level) if edge == "top" else bottom_crossing(x, v, level)
+        find = foamio.level_from_top if edge == "top" else foamio.level_from_bottom
+        p = find(x, v, level)
         if p is not None:
             ts.append(t)
             xs.append(p)
@@ -213,8 +206,8 @@ def measure_fronts(case, ref):
         x, s_ = foamio.profile(case, t, "alpha.small")
         _, l_ = foamio.profile(case, t, "alpha.large")
         dx = x[1] - x[0]
-        lo = top_crossing(x, l_, 0.5*THETA0[1]) + 2*dx
-        hi = top_crossing(x, s_, 0.5*ref["small_zone_theta"]) - 2*dx
+        lo = foamio.level_from_top(x, l_, 0.5*THETA0[1]) + 2*dx
+        hi = foamio.level_from_top(x, s_, 0.5*ref["small_zone_theta"]) - 2*dx
         sel = (x > lo) & (x < hi)
         vals.extend(s_[sel].tolist())
     out["small_zone_theta"] = float(np.mean(vals))
@@ -245,16 +238,16 @@ def measure_final(case, t=30.0):
     _, a = foamio.profile(case, t, "alpha.particles")
     dx = x[1] - x[0]
     out = {
-        "large_centroid": float((l*x).sum()/l.sum()),
-        "small_centroid": float((s*x).sum()/s.sum()),
+        "large_centroid": foamio.centroid(x, l),
+        "small_centroid": foamio.centroid(x, s),
         # the part of the smaller species' volume sharing cells with the
         # other one: 0 for separated layers (one cell of overlap at the
         # interface is the grid's resolution)
         "overlap": float(np.minimum(s, l).sum()/min(s.sum(), l.sum())),
-        "large_top_level": top_crossing(x, l, 0.35),
-        "small_bottom_level": bottom_crossing(x, s, 0.35),
-        "small_top_level": top_crossing(x, s, 0.35),
-        "total_top_level": top_crossing(x, a, 0.35),
+        "large_top_level": foamio.level_from_top(x, l, 0.35),
+        "small_bottom_level": foamio.level_from_bottom(x, s, 0.35),
+        "small_top_level": foamio.level_from_top(x, s, 0.35),
+        "total_top_level": foamio.level_from_top(x, a, 0.35),
         "wall_theta": float(a[0]),
         "max_theta": float(a.max()),
         "small_volume": float(s.sum()*dx),
@@ -312,9 +305,9 @@ def static_bed_references(ncells=50):
     _, s = grid_average(lambda x: np.where(x >= h, bed(x), 0.0), ncells)
     a = l + s
     ref["wall_theta_grid"] = float(a[0])
-    ref["total_top_level_grid"] = top_crossing(x, a, 0.35)
-    ref["large_top_level_grid"] = top_crossing(x, l, 0.35)
-    ref["small_bottom_level_grid"] = bottom_crossing(x, s, 0.35)
+    ref["total_top_level_grid"] = foamio.level_from_top(x, a, 0.35)
+    ref["large_top_level_grid"] = foamio.level_from_top(x, l, 0.35)
+    ref["small_bottom_level_grid"] = foamio.level_from_bottom(x, s, 0.35)
     ref["overlap_grid"] = float(np.minimum(s, l).sum()/min(s.sum(), l.sum()))
     return ref
 

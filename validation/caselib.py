@@ -1,5 +1,7 @@
-"""Shared helpers of the validation scripts: scratch copies of tutorials,
-running OpenFOAM applications, timing, results rows and the markdown table.
+"""Shared helpers of the validation scripts (and of tests/testlib.py):
+scratch copies of tutorials, running OpenFOAM applications, dictionary
+edits through OpenFOAM's foamDictionary, timing, results rows and the
+markdown table.
 
 Results of each problem go to validation/results/<problem>.json as a list
 of rows {"problem", "quantity", "case", "analytic", "paper", "ours",
@@ -43,15 +45,146 @@ def run(case, *cmd, log=None):
     return dt
 
 
+# --------------------------------------------------------------------------
+# Dictionary edits, through OpenFOAM's foamDictionary
+# --------------------------------------------------------------------------
+# An entry is named by its path from the top of the file, sub-dictionaries
+# separated by '/': "endTime", "injection/slug/nParcels".  foamDictionary
+# rewrites the whole file: comments go, #include and #includeFunc lines and
+# $variables stay (-disableFunctionEntries), and every number is written
+# with 17 digits (-precision 17), which read back to the same doubles, so
+# an edited case runs as the original except for the entries changed.  One
+# process per entry changed and one per sub-dictionary whose keywords are
+# checked (about 0.05 s of CPU each).
+
+
+def foam_value(v):
+    """A Python value as dictionary text: true/false, floats as the
+    shortest text that reads back to the same double, lists and tuples as
+    (a b c), dicts as { key value; ... }, anything else by str()."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return repr(v)
+    if isinstance(v, (list, tuple)):
+        return "(" + " ".join(foam_value(x) for x in v) + ")"
+    if isinstance(v, dict):
+        return "{ " + " ".join(
+            ("%s %s" if isinstance(x, dict) else "%s %s;") % (k, foam_value(x))
+            for k, x in v.items()) + " }"
+    return str(v)
+
+
+# what foamDictionary -disableFunctionEntries says on a keyword-less
+# $variable entry
+_EXPANSION_ONLY = "Failed to compile regular expression '$"
+
+
+def foam_dictionary(path, *args, expand=False):
+    """Run foamDictionary on path; its standard output.  Without expand,
+    directives and $variables are kept as they are (-disableFunctionEntries);
+    with it they are expanded (how the solver reads the file)."""
+    cmd = ["foamDictionary"] + ([] if expand else ["-disableFunctionEntries"])
+    cmd += ["-precision", "17"] + list(args) + [path]
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True)
+    if p.returncode:
+        msg = (p.stdout + p.stderr).strip()
+        if not expand and _EXPANSION_ONLY in msg:
+            raise RuntimeError(
+                "foamDictionary (v1912) cannot read %s without expanding it"
+                " (a keyword-less $variable entry is read as a regular"
+                " expression keyword); edit its top-level selector words"
+                " with set_selectors, and its other entries with expand=True"
+                " (which writes the file expanded)" % path)
+        raise RuntimeError("%s failed:\n%s" % (" ".join(cmd), msg[-2000:]))
+    return p.stdout
+
+
+def _scope(key):
+    return key.rsplit("/", 1)[0] if "/" in key else ""
+
+
+def keywords(path, scope="", expand=False):
+    """Keywords of the dictionary scope ("" the top level) in path."""
+    args = (["-entry", scope] if scope else []) + ["-keywords"]
+    return foam_dictionary(path, *args, expand=expand).split()
+
+
+def get_entry(path, key):
+    """The value of an entry as the solver reads it (expanded), as text."""
+    return foam_dictionary(path, "-entry", key, "-value", expand=True).strip()
+
+
+def _edit(path, entries, present, option, expand):
+    """Each entry of entries (a dict key path -> value) must be present
+    (or absent); then foamDictionary -entry key option [value] (no value
+    when it is None)."""
+    for scope in sorted(set(_scope(k) for k in entries)):
+        known = keywords(path, scope, expand)
+        for k in entries:
+            if _scope(k) == scope and (k.rsplit("/", 1)[-1] in known) \
+                    != present:
+                raise KeyError("%s %s in %s (keywords there: %s)"
+                               % (k, "not" if present else "already", path,
+                                  " ".join(known)))
+    for k, v in entries.items():
+        value = [] if v is None else [foam_value(v)]
+        foam_dictionary(path, "-entry", k, option, *value, expand=expand)
+
+
+def set_entries(path, entries, expand=False):
+    """Change existing entries: entries maps key paths to new values.  A
+    key that is not in the file is an error (a misspelt one would
+    otherwise be added).  expand=True writes the file expanded (for the
+    files foamDictionary cannot read otherwise, see set_selectors)."""
+    _edit(path, entries, True, "-set", expand)
+
+
 def set_entry(path, key, value):
+    """Change one existing entry (set_entries with one entry)."""
+    set_entries(path, {key: value})
+
+
+def add_entries(path, entries):
+    """Add entries that are not in the file yet (an entry that is there
+    is an error: foamDictionary -add would keep the old value)."""
+    _edit(path, entries, False, "-add", False)
+
+
+def remove_entries(path, *keys):
+    """Remove entries, each of which must be in the file."""
+    _edit(path, dict.fromkeys(keys), True, "-remove", False)
+
+
+def set_selectors(path, entries):
+    """Set top-level one-word entries of a dictionary that foamDictionary
+    v1912 cannot rewrite as it stands: tutorials/tertiarySettling's
+    cloudProperties picks its injection entries by keyword-less expansions
+    (${:grades.${:sizes}.small}) of its selectors daviesCase and sizes,
+    which -disableFunctionEntries reads as a regular-expression keyword and
+    stops on, while an expanding foamDictionary would write the injection
+    entries of the current selection into the file, so that a later change
+    of a selector would be lost.  Each selector is set as the tutorial's
+    Allrun sets it: its unindented line 'key word;' (the top level), which
+    must be there exactly once, and the value the solver then reads is
+    checked through foamDictionary (expanding)."""
     with open(path) as f:
         text = f.read()
-    new, n = re.subn(r"(?m)^(\s*%s\s+)[^;]*;" % re.escape(key),
-                     lambda m: m.group(1) + str(value) + ";", text, count=1)
-    if not n:
-        raise KeyError("%s not in %s" % (key, path))
+    for k, v in entries.items():
+        pat = r"(?m)^%s(\s+)\w+;" % re.escape(k)
+        found = re.findall(pat, text)
+        if len(found) != 1:
+            raise KeyError("%s: %d top-level lines '%s <word>;' (one needed)"
+                           % (path, len(found), k))
+        text = re.sub(pat, lambda m: k + m.group(1) + str(v) + ";", text)
     with open(path, "w") as f:
-        f.write(new)
+        f.write(text)
+    for k, v in entries.items():
+        got = get_entry(path, k)
+        if got != str(v):
+            raise RuntimeError("%s: %s reads %r after setting it to %r"
+                               % (path, k, got, v))
 
 
 def row(problem, quantity, case, analytic, paper, ours, wall=None):
@@ -120,24 +253,6 @@ def solver_time(case):
             if line.startswith("ExecutionTime"):
                 t = float(line.split()[2])
     return t
-
-
-# --------------------------------------------------------------------------
-# Measurements on written fields
-# --------------------------------------------------------------------------
-
-
-def top_crossing(x, v, level):
-    """Highest position where v falls through level (scanning down from
-    the top), linear between cell centres; None if v < level everywhere."""
-    import numpy as np
-    idx = np.nonzero(v >= level)[0]
-    if idx.size == 0:
-        return None
-    i = idx[-1]
-    if i == v.size - 1:
-        return float(x[-1])
-    return float(x[i] + (x[i + 1] - x[i])*(v[i] - level)/(v[i] - v[i + 1]))
 
 
 def timed(case, *cmd):

@@ -83,13 +83,6 @@ def exact_time(case, t):
     return d
 
 
-def level_from_top(x, a, level):
-    for i in range(len(x) - 1, 0, -1):
-        if a[i - 1] >= level > a[i] or a[i - 1] < level <= a[i]:
-            return x[i - 1] + (level - a[i - 1])*(x[i] - x[i - 1])/(a[i] - a[i - 1])
-    return None
-
-
 # ---------------------------------------------------------------------------
 # Problems: make a case, measure it
 # ---------------------------------------------------------------------------
@@ -122,13 +115,13 @@ class Slug:
 
     def make(self, cells, ppc, dt, name):
         case = caselib.copy_case(self.tutorial, os.path.join("convergence", name))
-        caselib.set_entry(os.path.join(case, "system", "blockMeshDict"), "nCells", cells)
-        caselib.set_entry(os.path.join(case, "constant", "cloudProperties"),
-                          "nParcels", max(1, int(round(ppc*cells*0.5))))
-        cd = os.path.join(case, "system", "controlDict")
-        caselib.set_entry(cd, "deltaT", "%.12g" % dt)
-        caselib.set_entry(cd, "writeInterval", 2)
-        caselib.set_entry(cd, "writeControl", "runTime")
+        caselib.set_entries(os.path.join(case, "system", "blockMeshDict"),
+                            {"nCells": cells})
+        caselib.set_entries(os.path.join(case, "constant", "cloudProperties"),
+                            {"injection/slug/nParcels": self.nparcels(cells, ppc)})
+        caselib.set_entries(os.path.join(case, "system", "controlDict"),
+                            {"deltaT": "%.12g" % dt, "writeInterval": 2,
+                             "writeControl": "runTime"})
         return case
 
     def nparcels(self, cells, ppc):
@@ -161,22 +154,21 @@ class Granular:
 
     def make(self, cells, ppc, dt, name):
         case = caselib.copy_case(self.tutorial, os.path.join("convergence", name))
-        caselib.set_entry(os.path.join(case, "system", "blockMeshDict"), "nCells", cells)
+        caselib.set_entries(os.path.join(case, "system", "blockMeshDict"),
+                            {"nCells": cells})
         n = self.nparcels(cells, ppc)
-        cp = os.path.join(case, "constant", "cloudProperties")
-        caselib.set_entry(cp, "nParcels", n)
-        caselib.set_entry(cp, "nParticle", "%.12g" % (47746*500/n))
-        cd = os.path.join(case, "system", "controlDict")
-        caselib.set_entry(cd, "deltaT", "%.12g" % dt)
-        caselib.set_entry(cd, "endTime", 2)
-        caselib.set_entry(cd, "writeInterval", 2)
-        caselib.set_entry(cd, "writeControl", "runTime")
+        caselib.set_entries(os.path.join(case, "constant", "cloudProperties"),
+                            {"injection/slug/nParcels": n,
+                             "injection/slug/nParticle": "%.12g" % (47746*500/n)})
+        caselib.set_entries(os.path.join(case, "system", "controlDict"),
+                            {"deltaT": "%.12g" % dt, "endTime": 2,
+                             "writeInterval": 2, "writeControl": "runTime"})
         return case
 
     def measure(self, case):
         exact_time(case, 2)
         x, a = foamio.profile(case, 2)
-        xa = level_from_top(x, a, 0.1)
+        xa = foamio.level_from_top(x, a, 0.1)
         dx = x[1] - x[0]
         fan = x < self.fr.x_b
         ref = driftflux.sedimentation_profile(x, 2.0)
@@ -205,12 +197,12 @@ class Sound:
     def make(self, cells, ppc, dt, name):
         case = self.mod.make_case(cells, dt, root=SCRATCH, name=name)
         n = self.nparcels(cells, ppc)
-        cp = os.path.join(case, "constant", "cloudProperties")
-        caselib.set_entry(cp, "nParcels", n)
-        caselib.set_entry(cp, "nParticle", "%.12g" % (95500*500/n))
+        caselib.set_entries(os.path.join(case, "constant", "cloudProperties"),
+                            {"injection/mixture/nParcels": n,
+                             "injection/mixture/nParticle": "%.12g" % (95500*500/n)})
         # only the probes are measured: write fields at the end only
         cd = os.path.join(case, "system", "controlDict")
-        caselib.set_entry(cd, "writeInterval", caselib_read(cd, "endTime"))
+        caselib.set_entries(cd, {"writeInterval": caselib.get_entry(cd, "endTime")})
         return case
 
     def measure(self, case):
@@ -245,13 +237,6 @@ class Stress:
         m = self.mod.measure(case)
         return dict(value=m["speed"], primary=m["speed"]/self.ref - 1,
                     secondary=None)
-
-
-def caselib_read(path, key):
-    import re
-    with open(path) as f:
-        m = re.search(r"(?m)^\s*%s\s+([^;]*);" % re.escape(key), f.read())
-    return m.group(1).strip()
 
 
 # ---------------------------------------------------------------------------

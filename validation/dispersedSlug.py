@@ -21,27 +21,26 @@ import foamio  # noqa: E402
 THETA0 = 5.22e-4
 
 
-def centroid(case, t):
-    x, a = foamio.profile(case, t)
-    return (a*x).sum()/a.sum()
+def fall_velocity(case, t0=2.0, t1=4.0):
+    """Fall velocity of the slug [m/s]: its theta-weighted centroid
+    (foamio.centroid) from t0 to t1.  The hat weights reproduce linear
+    fields, so the centroid is the parcels' mean position while the slug
+    is clear of the walls (from 2 s: the top edge has left the top wall)."""
+    return (foamio.centroid(*foamio.profile(case, t0))
+            - foamio.centroid(*foamio.profile(case, t1)))/(t1 - t0)
 
 
 def run_variant(name, reynolds=False, ncells=None):
     case = caselib.copy_case("dispersedSlug", name)
     if reynolds:
-        p = os.path.join(case, "constant", "cloudProperties")
-        with open(p) as f:
-            text = f.read()
-        with open(p, "w") as f:
-            f.write(text.replace("ReynoldsTerm    false;",
-                                 "ReynoldsTerm    true;"))
+        caselib.set_entries(os.path.join(case, "constant", "cloudProperties"),
+                            {"drag/ReynoldsTerm": True})
     if ncells:
-        caselib.set_entry(os.path.join(case, "system", "blockMeshDict"),
-                          "nCells", ncells)
+        caselib.set_entries(os.path.join(case, "system", "blockMeshDict"),
+                            {"nCells": ncells})
     caselib.run(case, "blockMesh")
     wall = caselib.run(case, "mppicDenseFoam")
-    v = (centroid(case, 2) - centroid(case, 4))/2
-    return case, v, wall
+    return case, fall_velocity(case), wall
 
 
 def main():

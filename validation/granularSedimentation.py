@@ -29,22 +29,12 @@ THETA0 = 0.2
 P = "8 granular sedimentation"
 
 
-def level_from_top(x, a, level):
-    """Highest x where the profile crosses level (coming down from the top)."""
-    for i in range(len(x) - 1, 0, -1):
-        if a[i - 1] >= level > a[i] or a[i - 1] < level <= a[i]:
-            return x[i - 1] + (level - a[i - 1])*(x[i] - x[i - 1])/(a[i] - a[i - 1])
-    return None
-
-
-def level_from_bottom(x, a, level, below):
-    """Lowest x under 'below' where the profile rises through level."""
-    for i in range(1, len(x)):
-        if x[i] > below:
-            break
-        if a[i - 1] < level <= a[i]:
-            return x[i - 1] + (level - a[i - 1])*(x[i] - x[i - 1])/(a[i] - a[i - 1])
-    return None
+def fan_level(x, a, level, below):
+    """The theta = level position on the lower profile (the rarefaction
+    fan, rising from the foot C): the lowest rise through level among the
+    cells under 'below' (a point under the top edge A)."""
+    m = x <= below
+    return foamio.level_from_bottom(x[m], a[m], level)
 
 
 def analytic_level(t, level):
@@ -58,13 +48,13 @@ def analytic_level(t, level):
 
 def run(ncells, nparcels, name, endTime=60):
     case = caselib.copy_case("granularSedimentation", name)
-    caselib.set_entry(os.path.join(case, "system", "blockMeshDict"),
-                      "nCells", ncells)
-    cp = os.path.join(case, "constant", "cloudProperties")
-    caselib.set_entry(cp, "nParcels", nparcels)
-    caselib.set_entry(cp, "nParticle", 47746*500/nparcels)
-    caselib.set_entry(os.path.join(case, "system", "controlDict"),
-                      "endTime", endTime)
+    caselib.set_entries(os.path.join(case, "system", "blockMeshDict"),
+                        {"nCells": ncells})
+    caselib.set_entries(os.path.join(case, "constant", "cloudProperties"),
+                        {"injection/slug/nParcels": nparcels,
+                         "injection/slug/nParticle": 47746*500/nparcels})
+    caselib.set_entries(os.path.join(case, "system", "controlDict"),
+                        {"endTime": endTime})
     caselib.run(case, "blockMesh")
     wall = caselib.run(case, "mppicDenseFoam")
     return case, wall
@@ -82,13 +72,13 @@ def main():
         for t in (2, 5):
             fr = driftflux.sedimentation_fronts(t)
             x, a = foamio.profile(case, t)
-            xa = level_from_top(x, a, THETA0/2)
+            xa = foamio.level_from_top(x, a, THETA0/2)
             rows.append(caselib.row(P, "A at %d s [m]" % t, label, fr.x_a,
                                     None, xa, wall if t == 2 else None))
             if t == 2:
                 for frac, what in ((0.75, "B side"), (0.1, "C side")):
                     ref = analytic_level(t, frac*THETA0)
-                    got = level_from_bottom(x, a, frac*THETA0, xa - 0.05)
+                    got = fan_level(x, a, frac*THETA0, xa - 0.05)
                     rows.append(caselib.row(
                         P, "%s: theta = %.2f level at 2 s [m]" % (what, frac*THETA0),
                         label, ref, None, got))
@@ -111,7 +101,7 @@ def main():
     wall_ref = driftflux.static_bed_wall_theta()
     for t in (10, 20, 30, 60):
         x, a = foamio.profile(case, t)
-        h = level_from_top(x, a, 0.35)
+        h = foamio.level_from_top(x, a, 0.35)
         # the static bed is the reference only once the bed has formed
         formed = t >= 30
         rows.append(caselib.row(P, "bed theta = 0.35 level at %d s [m]" % t,

@@ -37,7 +37,6 @@ Run: cd /work/main && . etc/bashrc && /usr/bin/python3 validation/soundWave.py
 import json
 import math
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -50,7 +49,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import driftflux  # noqa: E402
 import foamio  # noqa: E402
-from caselib import set_entry  # noqa: E402
+from caselib import set_entries  # noqa: E402
 
 TUTORIAL = os.path.join(ROOT, "tutorials", "soundWave")
 SCRATCH = os.path.join(ROOT, "build", "validation", "soundWave")
@@ -87,16 +86,9 @@ def case_name(cells, dt):
 # ---------------------------------------------------------------------------
 def set_probes(case, cells):
     """Probe the wall cell centre (dx/2) and x = 0.2501 m."""
-    path = os.path.join(case, "system", "probes")
-    with open(path) as f:
-        text = f.read()
-    locs = "probeLocations\n(\n    (0.5 %.17g 0.5)\n    (0.5 %.17g 0.5)\n);" % (
-        0.5 * L / cells, X_PROBE_MID)
-    text, n = re.subn(r"probeLocations\s*\([^;]*\);", locs, text)
-    if n != 1:
-        raise KeyError("probeLocations not in " + path)
-    with open(path, "w") as f:
-        f.write(text)
+    set_entries(os.path.join(case, "system", "probes"),
+                {"probeLocations": ((0.5, 0.5 * L / cells, 0.5),
+                                    (0.5, X_PROBE_MID, 0.5))})
 
 
 def make_case(cells, dt, root=SCRATCH, name=None):
@@ -105,8 +97,8 @@ def make_case(cells, dt, root=SCRATCH, name=None):
     shutil.rmtree(dst, ignore_errors=True)
     shutil.copytree(TUTORIAL, dst, ignore=shutil.ignore_patterns(
         "[0-9]*", "log.*", "postProcessing", "VTK", "polyMesh", "README*"))
-    set_entry(os.path.join(dst, "system", "blockMeshDict"), "nCells", cells)
-    set_entry(os.path.join(dst, "system", "controlDict"), "deltaT", "%.17g" % dt)
+    set_entries(os.path.join(dst, "system", "blockMeshDict"), {"nCells": cells})
+    set_entries(os.path.join(dst, "system", "controlDict"), {"deltaT": "%.17g" % dt})
     set_probes(dst, cells)
     return dst
 
@@ -128,22 +120,9 @@ def run_case(case):
 # ---------------------------------------------------------------------------
 # Measuring (from the written files only)
 # ---------------------------------------------------------------------------
-def read_probes(case, field="p"):
-    """(t, values[nt, nprobes], probe locations) of postProcessing/probes."""
-    path = os.path.join(case, "postProcessing", "probes", "0", field)
-    locs = []
-    with open(path) as f:
-        for line in f:
-            m = re.match(r"#\s*Probe\s+\d+\s*\(([^)]*)\)", line)
-            if m:
-                locs.append([float(v) for v in m.group(1).split()])
-    data = np.loadtxt(path, comments="#")
-    return data[:, 0], data[:, 1:], np.array(locs)
-
-
 def pressure_history(case, probe=0):
     """(t, p - p_ref) at a probe, with the written initial state at t = 0."""
-    t, p, _ = read_probes(case)
+    t, p, _ = foamio.probes(case)
     first = foamio.times(case)[0]
     p0 = foamio.read_field(os.path.join(case, first, "p"))
     # uniform at t = 0 (the gas starts at p_ref): any cell is the probe cell
@@ -283,7 +262,7 @@ def plot_pressure(cases, path):
     axes = np.atleast_1d(axes)
     for ax, (cells, dt, case) in zip(axes, cases):
         dx = L / cells
-        _, _, locs = read_probes(case)
+        _, _, locs = foamio.probes(case)
         for probe, colour in ((0, "C0"), (1, "C1")):
             t, y = pressure_history(case, probe)
             xp = probe_cell_centre(locs[probe][1], cells)

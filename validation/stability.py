@@ -56,6 +56,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
+import dispersedSlug  # noqa: E402
 import driftflux  # noqa: E402
 import foamio  # noqa: E402
 
@@ -288,7 +289,6 @@ def run_solver(case, log="log.mppicDenseFoam", args=(), env=None):
 # ---------------------------------------------------------------------------
 # Reading a run
 # ---------------------------------------------------------------------------
-_BAD = re.compile(r"(?i)(?<![a-z])[-+]?(nan|inf|infinity)(?![a-z])")
 
 
 def fatal_message(log):
@@ -317,17 +317,6 @@ def log_stats(log):
             "residual": fmax(res)}
 
 
-def cell_volumes(case):
-    """Cell volumes in cell order (writeCellVolumes, run once)."""
-    t0 = foamio.times(case)[0]
-    path = os.path.join(case, t0, "V")
-    if not os.path.exists(path):
-        subprocess.run(["postProcess", "-func", "writeCellVolumes", "-time",
-                        t0, "-case", case], stdout=subprocess.DEVNULL,
-                       stderr=subprocess.STDOUT, check=True)
-    return foamio.read_field(path)
-
-
 def alpha_limit(spec):
     st = spec["stress"]
     return float(st["alphaPacked"]) if st["type"] != "none" else 1.0
@@ -342,10 +331,7 @@ def invariants(case, spec, times=None):
     for t in ts:
         for root, _, files in os.walk(os.path.join(case, t)):
             for f in files:
-                with open(os.path.join(root, f), errors="replace") as fh:
-                    body = fh.read()
-                body = body[body.find("}", body.find("FoamFile")) + 1:]
-                if _BAD.search(body):
+                if not foamio.finite(os.path.join(root, f)):
                     bad.append(os.path.relpath(os.path.join(root, f), case))
     out["finite"] = (not bad, "non-finite in %s" % bad[:3] if bad else
                      "no nan/inf in %d times" % len(ts))
@@ -353,7 +339,7 @@ def invariants(case, spec, times=None):
     badt = set(b.split(os.sep)[0] for b in bad)
     ts = [t for t in ts if t not in badt]
 
-    V = cell_volumes(case)
+    V = foamio.cell_volumes(case)
     gas = spec["gas"]["equationOfState"]["type"] != "none"
     n0 = None
     outside = 0
@@ -414,28 +400,6 @@ def has_time(case, t):
     return any(abs(float(s) - t) < 1e-9*max(1, t) for s in foamio.times(case))
 
 
-def level_from_top(x, a, level):
-    """Highest position where theta falls through level (scanning down)."""
-    idx = np.nonzero(a >= level)[0]
-    if idx.size == 0:
-        return None
-    i = idx.max()
-    if i == a.size - 1:
-        return x[-1]
-    return x[i] + (a[i] - level)/(a[i] - a[i + 1])*(x[i + 1] - x[i])
-
-
-def level_from_bottom(x, a, level):
-    """Lowest position above the wall where theta falls through level."""
-    if a[0] < level:
-        return None
-    idx = np.nonzero(a < level)[0]
-    if idx.size == 0:
-        return None
-    i = idx.min()
-    return x[i - 1] + (a[i - 1] - level)/(a[i - 1] - a[i])*(x[i] - x[i - 1])
-
-
 def cell_width_at(case, xq):
     x = foamio.cell_centres(case)
     xs = np.sort(x)
@@ -461,11 +425,11 @@ def top_edge(case, spec, t):
     """Problem 8: top edge A (theta = 0.1 level) at time t vs drift flux;
     tolerance one cell (the shock is captured over about one cell at the
     first-order [33]; DESIGN.md)."""
-    if not has_time(case, t):
-        return []
-    x, a = foamio.profile(case, t)
     ref = driftflux.sedimentation_fronts(t).x_a
-    return [chk("A(%gs)" % t, level_from_top(x, a, 0.1), ref,
+    if not has_time(case, t):
+        return [chk("A(%gs)" % t, None, ref, None)]
+    x, a = foamio.profile(case, t)
+    return [chk("A(%gs)" % t, foamio.level_from_top(x, a, 0.1), ref,
                 cell_width_at(case, ref), unit=" m")]
 
 
@@ -518,9 +482,9 @@ def static_bed(case, spec, total_volume=0.1):
     out = [chk("bedWall", a[0], ref[0], 5e-3, rel=True)]
     out[0]["text"] += " (point value %.5g)" % driftflux.static_bed_wall_theta(
         total_volume, ps, ap)
-    lr = level_from_bottom(xs, ref, 0.35)
+    lr = foamio.bed_top(xs, ref, 0.35)
     if lr is not None:
-        out.append(chk("level0.35", level_from_bottom(x, a, 0.35), lr,
+        out.append(chk("level0.35", foamio.bed_top(x, a, 0.35), lr,
                        cell_width_at(case, lr), unit=" m"))
     return out
 
@@ -603,13 +567,10 @@ def slug_velocity(case, spec, tol=5e-3):
     """Problem 7: the theta-weighted centroid falls at the drift-flux slug
     velocity 0.09966 m/s between 2 and 4 s; 0.5% (the issue's tolerance,
     tests/test_solver.py)."""
-    def centroid(t):
-        x, a = foamio.profile(case, t)
-        return (a*x).sum()/a.sum()
     if not (has_time(case, 2) and has_time(case, 4)):
-        return []
-    v = (centroid(2) - centroid(4))/2
-    return [chk("vSlug", v, driftflux.slug_fall_speed(), tol, rel=True)]
+        return [chk("vSlug", None, driftflux.slug_fall_speed(), tol)]
+    return [chk("vSlug", dispersedSlug.fall_velocity(case),
+                driftflux.slug_fall_speed(), tol, rel=True)]
 
 
 def slug_velocity_high_courant(case, spec):
@@ -628,9 +589,8 @@ def sound_mode(case, spec):
     amplitude rho_m c U over the run, which allows the 1e-4 period error to
     accumulate over 6 periods (~0.4%) and the parcel-sampling and
     nonlinear terms (amplitude 0.02 m/s against c 29.5 m/s)."""
-    path = os.path.join(case, "postProcessing", "probes", "0", "p")
-    data = np.loadtxt(path, comments="#")
-    t, p = data[:, 0], data[:, 1]
+    t, p, _ = foamio.probes(case)
+    p = p[:, 0]
     dt, n = spec["dt"], spec["cells"]
     dx = L/n
     c = driftflux.mixture_sound_speed(0.2, 1e5, 1.0, RHO_S, 1.4,
@@ -698,11 +658,9 @@ def locked_slug(case, spec):
     are damped (backward Euler); tolerance 10% of the drop (the slug's edge
     stress and the first-order interpolation shift it by far less than a
     cell, 20 mm)."""
-    def centroid(t):
-        p = foamio.parcels(case, t)
-        return np.average(p["axialPosition"], weights=p["nParticle"])
     ts = foamio.times(case)
-    drop = centroid(float(ts[0])) - centroid(float(ts[-1]))
+    drop = (foamio.parcel_centroid(foamio.parcels(case, float(ts[0])))
+            - foamio.parcel_centroid(foamio.parcels(case, float(ts[-1]))))
     ref = locked_hydrostatic(spec)
     return [chk("drop", drop, ref, 0.1, rel=True)]
 
@@ -745,9 +703,8 @@ def binary_order(case, spec):
     bed (0.143 m bed: pure separation puts them 0.07 m apart)."""
     t = float(foamio.times(case)[-1])
     p = foamio.parcels(case, t)
-    x, ty, n = p["axialPosition"], p["typeId"].astype(int), p["nParticle"]
     names = list(spec["species"])
-    cs = {nm: np.average(x[ty == i], weights=n[ty == i])
+    cs = {nm: foamio.parcel_centroid(p, p["typeId"] == i)
           for i, nm in enumerate(names)}
     gap = cs["small"] - cs["large"]
     return [{"label": "separated", "ours": gap, "ref": 0.036, "tol": 0,
@@ -765,9 +722,9 @@ def davies_clear_small(case, spec):
     pos = []
     for t in (20.0, 60.0):
         if not has_time(case, t):
-            return []
+            return [chk("sClearSmall", None, ref["clear_small"], 0.05)]
         x, a = foamio.profile(case, t, "alpha.small")
-        pos.append(level_from_top(x, a, lvl))
+        pos.append(foamio.level_from_top(x, a, lvl))
     if None in pos:
         return [chk("sClearSmall", None, ref["clear_small"], 0.05)]
     s = (pos[0] - pos[1])/40.0

@@ -40,7 +40,6 @@ Run: cd /work/main && . etc/bashrc && /usr/bin/python3 validation/stressWave.py
 """
 import json
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -53,7 +52,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import driftflux  # noqa: E402
 import foamio  # noqa: E402
-from caselib import set_entry  # noqa: E402
+from caselib import add_entries, set_entries  # noqa: E402
 
 TUTORIAL = os.path.join(ROOT, "tutorials", "stressWave")
 SCRATCH = os.path.join(ROOT, "build", "validation", "stressWave")
@@ -90,16 +89,6 @@ def case_label(cells, dt, gas="gas", factor=1):
 # ---------------------------------------------------------------------------
 # Running
 # ---------------------------------------------------------------------------
-def _edit(path, pattern, repl, count=1):
-    with open(path) as f:
-        text = f.read()
-    text, n = re.subn(pattern, repl, text, flags=re.S)
-    if n != count:
-        raise KeyError("%r: %d matches in %s" % (pattern, n, path))
-    with open(path, "w") as f:
-        f.write(text)
-
-
 def configure(case, cells, dt, gas="gas", factor=1, sample_interval=SAMPLE_INTERVAL,
               field_interval=FIELD_INTERVAL, end_time=END_TIME):
     """Set a fresh copy of the tutorial to a variant.
@@ -111,24 +100,26 @@ def configure(case, cells, dt, gas="gas", factor=1, sample_interval=SAMPLE_INTER
     the conservation checks. (A time directory holds 15 files: writing them
     every 0.02 s makes the runs slow to set up and clean on a busy disk.)
     """
-    set_entry(os.path.join(case, "system", "blockMeshDict"), "nCells", cells)
-    cd = os.path.join(case, "system", "controlDict")
-    set_entry(cd, "deltaT", "%.17g" % dt)
-    set_entry(cd, "writeInterval", "%.17g" % field_interval)
-    set_entry(cd, "endTime", "%.17g" % end_time)
+    set_entries(os.path.join(case, "system", "blockMeshDict"), {"nCells": cells})
+    set_entries(os.path.join(case, "system", "controlDict"),
+                {"deltaT": "%.17g" % dt,
+                 "writeInterval": "%.17g" % field_interval,
+                 "endTime": "%.17g" % end_time})
     sg = os.path.join(case, "system", "singleGraph")
-    _edit(sg, r"\nwriteControl\s+writeTime;",
-          "\nwriteControl    runTime;\nwriteInterval   %.17g;" % sample_interval)
-    set_entry(sg, "fields", "(alpha.particles)")
+    set_entries(sg, {"writeControl": "runTime", "fields": "(alpha.particles)"})
+    add_entries(sg, {"writeInterval": "%.17g" % sample_interval})
     if gas == "vacuum":
-        _edit(os.path.join(case, "constant", "gasProperties"),
-              r"\nequationOfState\s*\{[^}]*\}", "\nequationOfState\n{\n    type        none;\n}")
+        set_entries(os.path.join(case, "constant", "gasProperties"),
+                    {"equationOfState": {"type": "none"}})
     if factor != 1:
-        cp = os.path.join(case, "constant", "cloudProperties")
-        _edit(cp, r"nParcels    90;", "nParcels    %d;" % (90 * factor), 2)
-        _edit(cp, r"nParcels    20;", "nParcels    %d;" % (20 * factor))
-        _edit(cp, r"nParticle   238750;", "nParticle   %.17g;" % (238750.0 / factor), 2)
-        _edit(cp, r"nParticle   243525;", "nParticle   %.17g;" % (243525.0 / factor))
+        # the tutorial's three sets: 90 parcels of 238750 particles below
+        # and above the step, 20 of 243525 in it
+        set_entries(os.path.join(case, "constant", "cloudProperties"), {
+            "injection/%s/%s" % (s, k): v
+            for s, n, np_ in (("lower", 90, 238750.0), ("middle", 20, 243525.0),
+                              ("upper", 90, 238750.0))
+            for k, v in (("nParcels", n * factor),
+                         ("nParticle", "%.17g" % (np_ / factor)))})
     return case
 
 
@@ -183,12 +174,10 @@ def reference_level(x, theta_initial):
 
 def fronts(x, d, level):
     """Outermost crossings (left, right) of d = level, linear between cells."""
-    above = np.where(d >= level)[0]
-    k, j = above[0], above[-1]
-    if k == 0 or j == len(d) - 1:
+    xl = foamio.level_from_bottom(x, d, level)
+    xr = foamio.level_from_top(x, d, level)
+    if xl is None or xl == x[0] or xr == x[-1]:
         raise ValueError("a front has reached the wall cell")
-    xl = x[k - 1] + (x[k] - x[k - 1]) * (level - d[k - 1]) / (d[k] - d[k - 1])
-    xr = x[j] + (x[j + 1] - x[j]) * (d[j] - level) / (d[j] - d[j + 1])
     return xl, xr
 
 

@@ -62,7 +62,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import driftflux  # noqa: E402
 import foamio  # noqa: E402
-from caselib import set_entry, solver_time, top_crossing  # noqa: E402
+from caselib import set_entries, set_selectors, solver_time  # noqa: E402
 
 SCRATCH = os.path.join(ROOT, "build", "validation", "tertiarySettling")
 RESULTS = os.path.join(HERE, "results")
@@ -118,15 +118,16 @@ def prepare(name, case="A", sizes="monodisperse", end_time=200,
     shutil.copytree(TUTORIAL, dst, ignore=shutil.ignore_patterns(
         "[0-9]*", "log.*", "postProcessing", "VTK", "polyMesh"))
     cloud = os.path.join(dst, "constant", "cloudProperties")
-    set_entry(cloud, "daviesCase", case)
-    set_entry(cloud, "sizes", sizes)
+    set_selectors(cloud, {"daviesCase": case, "sizes": sizes})
     if ps is not None:
-        set_entry(cloud, "Ps", ps)
+        # foamDictionary reads this cloudProperties only expanding it
+        # (caselib.set_selectors): written out for the selection just made
+        set_entries(cloud, {"solidsStress/Ps": ps}, expand=True)
     if p_ref is not None:
-        set_entry(os.path.join(dst, "constant", "gasProperties"), "pRef", p_ref)
-    ctrl = os.path.join(dst, "system", "controlDict")
-    set_entry(ctrl, "endTime", end_time)
-    set_entry(ctrl, "writeInterval", write_interval)
+        set_entries(os.path.join(dst, "constant", "gasProperties"),
+                    {"equationOfState/pRef": p_ref})
+    set_entries(os.path.join(dst, "system", "controlDict"),
+                {"endTime": end_time, "writeInterval": write_interval})
     return dst
 
 
@@ -203,7 +204,7 @@ def measure(run, case, lv=None, profiles=None):
     th_tot = sum(driftflux.DAVIES_CASES[case])
     bed_level = th_tot + 0.5*(PACKED - th_tot)
     ts = sorted(prof)
-    bed = np.array([top_crossing(x, prof[t]["particles"], bed_level) or 0.0
+    bed = np.array([foamio.level_from_top(x, prof[t]["particles"], bed_level) or 0.0
                     for t in ts])
     out = {"bed": (ts, bed.tolist())}
     for itf in INTERFACES:
@@ -211,7 +212,7 @@ def measure(run, case, lv=None, profiles=None):
         t_all, x_all, tt, xx = [], [], [], []
         below_bed = False
         for t, xb in zip(ts, bed):
-            p = top_crossing(x, prof[t][sp], lv[itf])
+            p = foamio.level_from_top(x, prof[t][sp], lv[itf])
             if p is None:
                 continue
             t_all.append(t)

@@ -130,23 +130,24 @@ def mppic_case(prob, name, nParcels=None, endTime=None, packing=None,
     shutil.rmtree(dst, ignore_errors=True)
     shutil.copytree(os.path.join(TEMPLATES, prob["tutorial"]), dst)
     if cells:
-        caselib.set_entry(os.path.join(dst, "system", "blockMeshDict"),
-                          "nCells", cells)
+        caselib.set_entries(os.path.join(dst, "system", "blockMeshDict"),
+                            {"nCells": cells})
     n = nParcels or prob["nParcels"]
     cp = os.path.join(dst, "constant", "kinematicCloudProperties")
-    caselib.set_entry(cp, "nParticle",
-                      "%.10g" % (prob["nParticle"]*prob["nParcels"]/n))
+    injection, = caselib.keywords(cp, "subModels/injectionModels")
+    cloud = {"subModels/injectionModels/%s/nParticle" % injection:
+             "%.10g" % (prob["nParticle"]*prob["nParcels"]/n)}
     if packing:
-        caselib.set_entry(cp, "packingModel", packing)
+        cloud["subModels/packingModel"] = packing
+    caselib.set_entries(cp, cloud)
     write_positions(os.path.join(dst, "constant", "kinematicCloudPositions"),
                     n, prob["lo"], prob["hi"])
-    cd = os.path.join(dst, "system", "controlDict")
-    caselib.set_entry(cd, "endTime", "%.10g" % (endTime or prob["endTime"]))
+    control = {"endTime": "%.10g" % (endTime or prob["endTime"])}
     if noOutput:
-        caselib.set_entry(cd, "writeControl", "timeStep")
-        caselib.set_entry(cd, "writeInterval", 100000000)
+        control.update(writeControl="timeStep", writeInterval=100000000)
     elif (endTime or prob["endTime"]) > 10:
-        caselib.set_entry(cd, "writeInterval", 10)
+        control["writeInterval"] = 10
+    caselib.set_entries(os.path.join(dst, "system", "controlDict"), control)
     timed(dst, "blockMesh")
     return dst
 
@@ -156,25 +157,25 @@ def ours_case(prob, name, nParcels=None, endTime=None, noOutput=False,
     """Scratch copy of the mppicDenseFoam tutorial, meshed."""
     dst = caselib.copy_case(prob["tutorial"], os.path.join("peer", name))
     if cells:
-        caselib.set_entry(os.path.join(dst, "system", "blockMeshDict"),
-                          "nCells", cells)
+        caselib.set_entries(os.path.join(dst, "system", "blockMeshDict"),
+                            {"nCells": cells})
     if pRef:
-        caselib.set_entry(os.path.join(dst, "constant", "gasProperties"),
-                          "pRef", pRef)
+        caselib.set_entries(os.path.join(dst, "constant", "gasProperties"),
+                            {"equationOfState/pRef": pRef})
     cp = os.path.join(dst, "constant", "cloudProperties")
     if nParcels:
-        caselib.set_entry(cp, "nParcels", nParcels)
-        try:        # the slug's injection gives alpha: nothing else to set
-            caselib.set_entry(cp, "nParticle", "%.10g" % (
-                prob["nParticle"]*prob["nParcels"]/nParcels))
-        except KeyError:
-            pass
-    cd = os.path.join(dst, "system", "controlDict")
-    caselib.set_entry(cd, "endTime", "%.10g" % (endTime or prob["endTime"]))
+        cloud = {"injection/slug/nParcels": nParcels}
+        # the slug's injection gives alpha: nothing else to set
+        if "nParticle" in caselib.keywords(cp, "injection/slug"):
+            cloud["injection/slug/nParticle"] = "%.10g" % (
+                prob["nParticle"]*prob["nParcels"]/nParcels)
+        caselib.set_entries(cp, cloud)
+    control = {"endTime": "%.10g" % (endTime or prob["endTime"])}
     if noOutput:
-        caselib.set_entry(cd, "writeInterval", 100000000)
+        control["writeInterval"] = 100000000
     elif (endTime or prob["endTime"]) > 10:
-        caselib.set_entry(cd, "writeInterval", 10)
+        control["writeInterval"] = 10
+    caselib.set_entries(os.path.join(dst, "system", "controlDict"), control)
     timed(dst, "blockMesh")
     return dst
 
@@ -193,10 +194,7 @@ def parcel_heights(case, t, solver):
     d = os.path.join(case, foamio.time_dir(case, t), "lagrangian")
     if solver == "ours":
         return foamio.read_field(os.path.join(d, "particles", "axialPosition"))
-    with open(os.path.join(d, "kinematicCloud", "positions")) as f:
-        text = f.read()
-    pos = re.findall(r"\(\s*\S+\s+(\S+)\s+\S+\s*\)\s+-?\d+", text)
-    return np.array([float(y) for y in pos])
+    return foamio.positions(os.path.join(d, "kinematicCloud", "positions"))[0][:, 1]
 
 
 def max_parcel_speed(case, t, solver):
@@ -204,14 +202,6 @@ def max_parcel_speed(case, t, solver):
                      "particles" if solver == "ours" else "kinematicCloud")
     U = foamio.read_field(os.path.join(d, "U"))
     return float(np.abs(U).max())
-
-
-def level_from_top(x, a, level):
-    """Highest x where the profile crosses level (coming down from the top)."""
-    for i in range(len(x) - 1, 0, -1):
-        if a[i - 1] >= level > a[i] or a[i - 1] < level <= a[i]:
-            return x[i - 1] + (level - a[i - 1])*(x[i] - x[i - 1])/(a[i] - a[i - 1])
-    return None
 
 
 def weighted(exact, x, solver, sub=100):
@@ -234,10 +224,8 @@ def measure_slug(case, solver):
     h2, h4 = parcel_heights(case, 2, solver), parcel_heights(case, 4, solver)
     v = (h2.mean() - h4.mean())/2
 
-    def centroid(t):
-        x, a = theta_profile(case, t, solver)
-        return (a*x).sum()/a.sum()
-    vGrid = (centroid(2) - centroid(4))/2
+    vGrid = (foamio.centroid(*theta_profile(case, 2, solver))
+             - foamio.centroid(*theta_profile(case, 4, solver)))/2
     x, a = theta_profile(case, 4, solver)
     # the same reference as validation/convergence.py: cell averages of the
     # drift-flux profile (shock on top, 1.2 mm fan at the bottom), moved up
@@ -261,10 +249,10 @@ def measure_granular(case, solver):
     out = {}
     for t in (2, 5):
         x, a = theta_profile(case, t, solver)
-        out["A%d" % t] = level_from_top(x, a, LEVEL_A)
+        out["A%d" % t] = foamio.level_from_top(x, a, LEVEL_A)
         own = weighted(lambda xs: driftflux.sedimentation_profile(
             xs, t, theta0=GRAN["theta0"]), x, solver)
-        out["A%dweighted" % t] = level_from_top(x, own, LEVEL_A)
+        out["A%dweighted" % t] = foamio.level_from_top(x, own, LEVEL_A)
     return out
 
 
@@ -279,7 +267,7 @@ def measure_bed(case, solver, t=60):
         counts = np.histogram(h, bins=len(x), range=(0.0, len(x)*dx))[0]
         a = counts*GRAN["nParticle"]*VP/dx
     return dict(thetaWall=float(a[0]), thetaMax=float(a.max()),
-                level035=level_from_top(x, a, 0.35),
+                level035=foamio.level_from_top(x, a, 0.35),
                 maxSpeed=max_parcel_speed(case, t, solver))
 
 
