@@ -154,17 +154,19 @@ def restart_to(case, t0, end):
                        check_rc=False)
 
 
-def judge(name, case, ref, t0, end, what):
-    """Restart from a (half-written) latest time: FOAM FATAL, or exact."""
+def judge(name, case, ref, t0, end, what, may_stop=True):
+    """Restart from the latest time: exact; or, from a half-written one
+    (may_stop), a stop with FOAM FATAL is right too."""
     rc, out = restart_to(case, t0, end)
     tend = "%.12g" % end
     if rc != 0:
         i = out.find("FOAM FATAL")
         msg = " ".join(out[i:].split("\n")[1:4]).strip() if i >= 0 else ""
-        return check(name, i >= 0,
-                     "(%s: restart stops with %s: %s)"
+        return check(name, may_stop and i >= 0,
+                     "(%s: restart stops with %s: %s%s)"
                      % (what, "FOAM FATAL" if i >= 0 else
-                        "exit %d and no FOAM FATAL" % rc, msg[:200]))
+                        "exit %d and no FOAM FATAL" % rc, msg[:200],
+                        "" if may_stop else "; a complete time must restart"))
     # the state: fields and parcels (uniform/time holds the step index,
     # which a restart without uniform/time counts afresh)
     ok, n, diff = (same_files(ref, case, tend, ["uniform/time"]) if os.path.isdir(
@@ -245,7 +247,7 @@ def test_kill(ref3):
         again = clone(case, "killedRestart", exclude=[t for t in ts
                                                       if t not in complete])
         judge(tag + ".restartLatestComplete", again, ref3, float(last_ok), 3,
-              "from the latest complete time %s" % last_ok)
+              "from the latest complete time %s" % last_ok, may_stop=False)
         if bad_latest:
             seen_half = True
             judge(tag + ".restartHalfWritten", case, ref3, float(latest), 3,

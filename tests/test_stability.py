@@ -3,8 +3,10 @@ time steps, extreme coefficients, uneven parcel sampling and the tertiary
 mixture, each run checked from its written files.
 
 Per run:
-- <run>.run: the solver either runs to endTime or stops with a FOAM FATAL
-  message; a crash (signal, no FOAM FATAL) fails;
+- <run>.run: the outcome the run states below: it holds (runs to endTime,
+  the invariants true at every written time), or it stops with FOAM FATAL
+  and the message given; anything else fails (a run expected to hold that
+  stops, even cleanly; a stop with another message; a crash);
 - the invariants at every written time, tolerances as in stability.py:
   finite (no nan/inf: none is acceptable), inside (every parcel in [0, 1] m:
   exact, the walls reflect), bounded (0 <= theta < alphaPacked, or < 1
@@ -15,7 +17,11 @@ Per run:
   step, plus ~1e-16 of 17-digit ascii writing), gasPositive (eps rho_G > 0
   in every cell: a negative gas density is a failed step);
 - the analytic answers where the problem has one; the tolerance of each is
-  given beside the run below (and derived in stability.py's check).
+  given beside the run below (and derived in stability.py's check).  They
+  are checked for every run expected to hold, whatever its outcome (a
+  time it did not reach fails as not measurable), and for a run expected
+  to stop on the times before the stop where the matrix says so (D0's free
+  fall).
 """
 import copy
 import os
@@ -26,14 +32,22 @@ import stability
 
 ROOT = os.path.join(testlib.SCRATCH, "stability")
 
+# Expected outcomes: the run holds, or it stops with FOAM FATAL and the
+# first lines of the message contain the text given (the solver's two
+# checks of every step: stability.py's docstring)
+HOLDS = "holds"
+NOT_PHYSICAL = ("stops", "The solution is no longer finite or physical")
+OVERPACKED = ("stops", "exceeds close packing alphaPacked")
+
 
 def select():
     specs = {s["name"]: s for s in stability.matrix()}
     out = []
 
-    def take(name, **changes):
+    def take(name, expect=HOLDS, **changes):
         s = copy.deepcopy(specs[name])
         s.update(changes)
+        s["expect"] = expect
         out.append(s)
 
     # Sound wave at the paper's dt (mixture Courant 3.5, gas 45) and at
@@ -47,7 +61,8 @@ def select():
     # (the issue's tolerance; the paper's own error is 0.6%)
     take("slug_dt0.002")
     take("slug250_dt0.4")
-    take("slug250_dt2")
+    # at parcel Courant 50 the gas density goes negative in the first step
+    take("slug250_dt2", expect=NOT_PHYSICAL)
     # Sedimentation at dt 0.1 (acoustic Courant 1900, parcel 1) and dt 1
     # (parcel 5), to 60 s: top edge A at 2 s and 5 s within one cell of the
     # drift flux (the shock is captured over about a cell); final bed:
@@ -56,13 +71,15 @@ def select():
     # no growth (the largest step speed and the kinetic energy of the last
     # 5 s at most 1.1 times those of the 5 s before)
     take("sed_dt0.1")
-    take("sed_dt1")
+    # at dt 1 the bed overshoots close packing as it forms (about 13 s)
+    take("sed_dt1", expect=OVERPACKED)
     # D = 1e20: no slip, the slug only sinks by the adiabatic compression of
     # the gas (4 mm), within 10%
     take("D1e20")
     # D = 0 to 1 s: free fall, mean velocity -g(1 - rho_G/rho_s)t at 0.3 s
     # within 1% (displaced-gas pressure gradient ~1e-3), then the impact
-    take("D0", endTime=1.0, checks=[stability.free_fall])
+    # packs the wall cell beyond alphaPacked (0.35 s): the solver stops
+    take("D0", expect=OVERPACKED, endTime=1.0, checks=[stability.free_fall])
     # Uniform theta = 0.99 alphaPacked without gravity: an equilibrium,
     # theta unchanged and parcels at rest to 1e-9 (round-off times G)
     take("pack0.7_g0", endTime=2.0)
@@ -98,16 +115,24 @@ def select():
     return out
 
 
+def as_expected(r, expect):
+    """(outcome as expected, what was expected)."""
+    if expect == HOLDS:
+        return r["outcome"] == "holds", "expected to hold"
+    return (r["outcome"].startswith("stops (FATAL)")
+            and expect[1] in (r["fatal"] or ""),
+            "expected to stop with FOAM FATAL '%s'" % expect[1])
+
+
 def main():
     for spec in select():
         r = stability.run_one(spec, ROOT)
         name = r["name"]
-        ok_run = r["outcome"].startswith("holds") or (r["rc"] != 0
-                                                       and r["fatal"])
-        check(name + ".run", ok_run,
-              "(%s; %s; Courant parcel %s, acoustic %s; %.1f s)"
-              % (spec["what"], r["outcome"] + (": " + r["fatal"][:120]
-                                               if r["fatal"] else ""),
+        ok, want = as_expected(r, spec["expect"])
+        check(name + ".run", ok,
+              "(%s; %s; %s; Courant parcel %s, acoustic %s; %.1f s)"
+              % (spec["what"], want, r["outcome"] + (": " + r["fatal"][:160]
+                                                     if r["fatal"] else ""),
                  stability.fmt_co(r["CoParcel"]),
                  stability.fmt_co(r["CoAcoustic"]), r["wall"]))
         for k, v in r["invariants"].items():

@@ -55,8 +55,9 @@ def main():
           "(wall theta %.4f vs %.4f, tol 1%%)" % (a[0], wall_ref))
     check("stressGaps.Ps500.sparse.silent", n == 0, "(%d warning(s))" % n)
     case, n = run("fine1600_face", cells=1600, n=16000, end=1.0, write=0.25)
-    check("stressGaps.fine1600.face.warned", n >= 3,
-          "(%d warning(s) at 4 writes)" % n)
+    writes = len(foamio.times(case)) - 1
+    check("stressGaps.fine1600.face.warned", n == writes,
+          "(%d warning(s) at %d writes)" % (n, writes))
     case, n = run("problem8", write=1.0)
     check("stressGaps.problem8.silent", n == 0, "(%d warning(s))" % n)
     testlib.finish()

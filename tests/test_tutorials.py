@@ -21,10 +21,11 @@ p = subprocess.run([os.path.join(dst, "Allrun")], stdout=subprocess.PIPE,
 lines = dict(re.findall(r"^(\w+): (.*)$", p.stdout, flags=re.M))
 for case in sorted(d for d in os.listdir(src)
                    if os.path.isfile(os.path.join(src, d, "Allrun"))):
-    vtk = os.path.join(dst, case, "VTK", "lagrangian")
-    ok = lines.get(case, "").startswith("ran") and os.path.isdir(vtk)
-    check("tutorial." + case, ok, "(%s; VTK parcels %s)" % (
-        lines.get(case, "not run"), "written" if os.path.isdir(vtk) else
-        "missing"))
+    vtk = os.path.join(dst, case, "VTK", "lagrangian", "particles")
+    vtp = [f for f in (os.listdir(vtk) if os.path.isdir(vtk) else [])
+           if f.endswith(".vtp")]
+    ok = lines.get(case, "").startswith("ran") and bool(vtp)
+    check("tutorial." + case, ok, "(%s; %d VTK parcel files)" % (
+        lines.get(case, "not run"), len(vtp)))
 check("tutorials.Allrun", p.returncode == 0, "(exit %d)" % p.returncode)
 testlib.finish()

@@ -613,11 +613,12 @@ def free_fall(case, spec, t=0.3):
     the mean parcel velocity is -g (1 - rho_G/rho_s) t (the interior solids
     stress forces cancel over the slug, [28]-[29]); 1% allows for the gas
     pressure gradient of the displaced gas (gas/particle inertia 1e-3)."""
+    ref = -MED.g*MED.buoyancy*t
     if not has_time(case, t):
-        return []
+        return [chk("vMean(%gs)" % t, None, ref, 1e-2)]
     p = foamio.parcels(case, t)
     v = np.average(p["U"][:, 1], weights=p["nParticle"])
-    return [chk("vMean(%gs)" % t, v, -MED.g*MED.buoyancy*t, 1e-2, rel=True)]
+    return [chk("vMean(%gs)" % t, v, ref, 1e-2, rel=True)]
 
 
 def locked_hydrostatic(spec):
@@ -982,9 +983,14 @@ def run_one(spec, root=SCRATCH):
         res["outcome"] = "FAIL: " + ", ".join(broken or ["ended early"])
     res["analytic"] = []
     # a run that stopped is judged on its written times only by the checks
-    # meant for that (stopChecks), e.g. the free fall before an impact
-    checks = spec["checks"] if rc == 0 else spec.get("stopChecks", [])
-    if rc == 0 or fatal:
+    # meant for that (stopChecks), e.g. the free fall before an impact;
+    # unless it is expected to hold (spec "expect" "holds", as
+    # tests/test_stability.py states it): then every check of the run is
+    # made on what it wrote (a time it did not reach is not measurable)
+    holds = spec.get("expect") == "holds"
+    checks = spec["checks"] if rc == 0 or holds \
+        else spec.get("stopChecks", [])
+    if rc == 0 or fatal or holds:
         for c in checks:
             try:
                 res["analytic"] += c(case, spec)

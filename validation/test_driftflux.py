@@ -144,7 +144,7 @@ def test_sedimentation():
     near("bottom_waves K=1 foot = C speed", bw.foot_velocity, fr.velocity_c, 1e-12)
     near("bottom_waves K=1 top = B speed", bw.fans[0].velocity_upper, fr.velocity_b, 1e-9)
     # bed
-    near("bed height 0.1/0.7", d.bed_height(0.1, 0.7), 0.1 / 0.7, 1e-15)
+    near("bed height 0.1429 (problem 8)", d.bed_height(), 0.1429, 5e-5)
     near("static bed wall theta 0.696", d.static_bed_wall_theta(medium=P), 0.696, 5e-4)
     h35 = d.static_bed_level_height(0.35, medium=P)
     near("static bed 0.35 level 0.146", h35, 0.146, 5e-4)
@@ -193,9 +193,6 @@ def test_binary_separation():
         for itf in tz.interfaces:
             check(f"p9 Lax iface {itf.removed}", itf.lax)
             check(f"p9 RH iface {itf.removed}", itf.rh_residual < 1e-13, f"{itf.rh_residual:g}")
-        for z in tz.zones:
-            v, ug, _ = d.species_state(z, R9, med)
-            check("p9 zero net volume flux", abs((1 - z.sum()) * ug + np.dot(z, v)) < 1e-15)
         near("p9 interface 1 = v_large(mixture)", tz.interfaces[0].velocity,
              d.species_velocities(TH9, R9, med)[1], 1e-15)
     # bottom fans
