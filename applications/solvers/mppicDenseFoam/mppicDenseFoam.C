@@ -29,11 +29,16 @@ Description
     The model is mppic1D::mppicColumn (src/mppic1D); this driver only
     loops over time.
 
+    Options as OpenFOAM's solvers have them: -parallel, -postProcess (the
+    function objects of -func or controlDict on written times), -dry-run
+    and -dry-run-write (one time step on the case's own column mesh).
+
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "mppicColumn.H"
 #include "stepLog.H"
+#include "ReadFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -45,10 +50,16 @@ int main(int argc, char *argv[])
         " (Andrews & O'Rourke 1996)"
     );
 
+    // -postProcess: the function objects on written times, then exit
+    #define NO_CONTROL
+    #define CREATE_MESH createColumnMesh.H
+    #define CREATE_FIELDS postProcessFields.H
+    #include "postProcess.H"
+
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
-    #include "createMesh.H"
+    #include "createColumnMesh.H"
 
     // Fields are written with writePrecision; the log needs fewer digits
     Sout.precision(6);
@@ -57,7 +68,7 @@ int main(int argc, char *argv[])
 
     // The initial state comes from constant/ dictionaries: write it as the
     // start time, so that post-processing and restarts see it
-    if (!column.restarted())
+    if (!column.restarted() && !args.found("dry-run"))
     {
         column.write();
         runTime.writeNow();

@@ -337,7 +337,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
             mesh.time().timeName(),
             mesh,
             IOobject::NO_READ,
-            IOobject::AUTO_WRITE
+            IOobject::NO_WRITE     // written by write(): the restart state
         ),
         mesh,
         dimensionedScalar(dimDensity, Zero),
@@ -365,7 +365,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
             mesh.time().timeName(),
             mesh,
             IOobject::NO_READ,
-            IOobject::AUTO_WRITE
+            IOobject::NO_WRITE     // written by write(): the restart state
         ),
         mesh,
         dimensionedScalar(dimDensity*dimVelocity, Zero)

@@ -115,6 +115,8 @@ SourceFiles
 #include "volFields.H"
 #include "surfaceFields.H"
 
+#include <functional>
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -355,8 +357,13 @@ private:
         //- Initial gas state from gasProperties
         void initialiseGas();
 
-        //- Read parcels and gas state of the start time; false if absent
+        //- Read parcels and gas state of the start time; false if no
+        //  processor has parcels there
         bool readRestart();
+
+        //- Read this processor's parcels of the start time (io: the
+        //  IOobject of a parcel file by name)
+        void readParcels(const std::function<IOobject(const word&)>& io);
 
         //- Fail on theta >= alphaPacked, naming the dictionary
         void checkInitialPacking() const;
@@ -552,11 +559,16 @@ public:
             void updateFields();
 
             //- Write what runTime.write() does not: per-species volume
-            //  fractions and the parcels in lagrangian/<cloudName>/
+            //  fractions, the parcels in lagrangian/<cloudName>/ and the
+            //  gas state alphaRho.air, alphaRhoUf.air
             void write();
 
             //- Write the parcels of the current time
             void writeParcels() const;
+
+            //- Write the gas state a restart reads, alphaRho.air and
+            //  alphaRhoUf.air (exactly, in binary at any precision)
+            void writeGasState() const;
 
             //- Empty segments between occupied ones across which the
             //  stress jumps (the face force's uncoupled cells)

@@ -32,27 +32,17 @@ Description
 #include "IOField.H"
 #include "IFstream.H"
 
+#include <charconv>
+#include <cstring>
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-bool Foam::mppic1D::mppicColumn::readRestart()
+void Foam::mppic1D::mppicColumn::readParcels
+(
+    const std::function<IOobject(const word&)>& io
+)
 {
     const fvMesh& mesh = column_.mesh();
-    const fileName local(cloud::prefix/cloudName_);
-
-    auto io = [&](const word& name)
-    {
-        return IOobject
-        (
-            name, mesh.time().timeName(), local, mesh,
-            IOobject::MUST_READ, IOobject::NO_WRITE, false
-        );
-    };
-
-    const bool found = io("axialPosition").typeHeaderOk<IOField<scalar>>(true);
-    if (!returnReduce(found, orOp<bool>()))
-    {
-        return false;
-    }
 
     const IOField<scalar> x(io("axialPosition"));
     const IOField<vector> U(io("U"));
@@ -102,6 +92,54 @@ bool Foam::mppic1D::mppicColumn::readRestart()
         parcels_.radius()[p] = 0.5*d[p];
         parcels_.nParticle()[p] = nParticle[p];
         parcels_.typeId()[p] = typeId[p];
+    }
+}
+
+
+bool Foam::mppic1D::mppicColumn::readRestart()
+{
+    const fvMesh& mesh = column_.mesh();
+    const fileName local(cloud::prefix/cloudName_);
+
+    auto io = [&](const word& name)
+    {
+        return IOobject
+        (
+            name, mesh.time().timeName(), local, mesh,
+            IOobject::MUST_READ, IOobject::NO_WRITE, false
+        );
+    };
+
+    // A processor without parcels may have no lagrangian/<cloudName>/
+    // folder at all (decomposePar writes none for it): it restarts empty.
+    // A folder that holds other parcel files but no axialPosition is an
+    // incomplete write
+    const bool found = io("axialPosition").typeHeaderOk<IOField<scalar>>(true);
+    if (!returnReduce(found, orOp<bool>()))
+    {
+        return false;
+    }
+
+    if (found)
+    {
+        readParcels(io);
+    }
+    else
+    {
+        for (const word name : {"positions", "coordinates", "U", "d"})
+        {
+            const fileName f(io(name).objectPath());
+            if (isFile(f, true))
+            {
+                FatalIOErrorInFunction(IFstream(f)())
+                    << "The restart time " << mesh.time().timeName()
+                    << " holds " << f << " but no "
+                    << io("axialPosition").objectPath()
+                    << ": the restart time is incomplete" << nl
+                    << exit(FatalIOError);
+            }
+        }
+        parcels_.setSize(0);
     }
 
     // Gas state: exact conserved variables
@@ -222,6 +260,24 @@ void Foam::mppic1D::mppicColumn::updateFields()
 }
 
 
+void Foam::mppic1D::mppicColumn::writeGasState() const
+{
+    // In binary, OpenFOAM writes a field whose values are all equal (the
+    // one face of a processor patch, a column of uniform gas) as the text
+    // "uniform <value>" at writePrecision: the gas state a restart reads is
+    // written with 17 digits there, so that binary restarts are exact at
+    // any writePrecision. The fields' lists are raw bytes either way
+    const unsigned precision = IOstream::defaultPrecision();
+    if (column_.mesh().time().writeFormat() == IOstream::BINARY)
+    {
+        IOstream::defaultPrecision(max(precision, 17u));
+    }
+    alphaRhoField_.write();
+    alphaRhoUfField_.write();
+    IOstream::defaultPrecision(precision);
+}
+
+
 void Foam::mppic1D::mppicColumn::write()
 {
     const labelList& order = column_.cellOrder();
@@ -242,6 +298,7 @@ void Foam::mppic1D::mppicColumn::write()
         }
     }
     writeParcels();
+    writeGasState();
     warnStressGaps();
 }
 
@@ -293,30 +350,154 @@ void Foam::mppic1D::mppicColumn::warnStressGaps() const
 namespace
 {
 
-//- Stream one per-parcel list in OpenFOAM's ascii List format (readable as
-//  an IOField), without a copy of the parcel arrays
-template<class Value>
-void writeParcelList
-(
-    const Foam::IOobject& io,
-    const Foam::word& className,
-    const Foam::label n,
-    const Value& value
-)
+//- Writes the per-parcel lists of lagrangian/<cloudName>/ in OpenFOAM's
+//  List layout, in the case's writeFormat and writeCompression, streamed
+//  from the parcel arrays (no copy of them). ASCII numbers are formatted by
+//  std::to_chars, which is specified as printf's %.*g: the same text as
+//  OpenFOAM's Ostream writes at the stream's precision, without the
+//  iostream's locale machinery per number
+class parcelListWriter
 {
-    using namespace Foam;
-    mkDir(io.path());
-    OFstream os(io.objectPath());
-    io.writeHeader(os, className);
-    os  << n << nl << token::BEGIN_LIST << nl;
-    for (label p = 0; p < n; ++p)
+    Foam::OFstream os_;
+
+    //- Text or raw bytes not yet handed to the stream
+    static const std::size_t bufSize_ = 1 << 16;
+    char buf_[bufSize_];
+    std::size_t used_;
+
+    const int precision_;
+
+    void flushBuffer(const bool raw)
     {
-        value(os, p);
-        os  << nl;
+        if (raw) os_.writeRaw(buf_, used_);
+        else os_.stdStream().write(buf_, used_);
+        used_ = 0;
     }
-    os  << token::END_LIST << nl;
-    IOobject::writeEndDivider(os);
-}
+
+
+public:
+
+    //- Open the file of io and write its header
+    parcelListWriter(const Foam::IOobject& io, const Foam::word& className)
+    :
+        os_
+        (
+            io.objectPath(),
+            io.time().writeFormat(),
+            Foam::IOstream::currentVersion,
+            io.time().writeCompression()
+        ),
+        used_(0),
+        precision_(os_.precision())
+    {
+        io.writeHeader(os_, className);
+    }
+
+    bool binary() const { return os_.format() == Foam::IOstream::BINARY; }
+
+    //- The list of n values value(p): a scalar, vector or label each
+    template<class Type, class Value>
+    void writeList(const Foam::label n, const Value& value)
+    {
+        using namespace Foam;
+        if (binary())
+        {
+            // UList::writeList's binary layout: size, then the contiguous
+            // bytes between parentheses
+            os_ << nl << n << nl;
+            if (n)
+            {
+                os_.beginRawWrite(n*sizeof(Type));
+                for (label p = 0; p < n; ++p)
+                {
+                    if (used_ + sizeof(Type) > bufSize_) flushBuffer(true);
+                    const Type t = value(p);
+                    std::memcpy(buf_ + used_, &t, sizeof(Type));
+                    used_ += sizeof(Type);
+                }
+                flushBuffer(true);
+                os_.endRawWrite();
+            }
+            os_ << nl;
+        }
+        else
+        {
+            os_ << n << nl << token::BEGIN_LIST << nl;
+            for (label p = 0; p < n; ++p)
+            {
+                if (used_ + 128 > bufSize_) flushBuffer(false);
+                append(value(p));
+                buf_[used_++] = '\n';
+            }
+            flushBuffer(false);
+            os_ << token::END_LIST << nl;
+        }
+        IOobject::writeEndDivider(os_);
+    }
+
+    //- The "positions" list of a passiveParticleCloud: position and cell
+    //  per parcel, laid out as particle::writePosition does
+    template<class Position>
+    void writePositions(const Foam::label n, const Position& position)
+    {
+        using namespace Foam;
+        os_ << n << nl << token::BEGIN_LIST << nl;
+        for (label p = 0; p < n; ++p)
+        {
+            vector x;
+            label cell;
+            position(p, x, cell);
+            if (binary())
+            {
+                // particle::positionsCompat1706 up to its facei
+                char raw[sizeof(vector) + sizeof(label)];
+                std::memcpy(raw, &x, sizeof(vector));
+                std::memcpy(raw + sizeof(vector), &cell, sizeof(label));
+                os_.write(raw, sizeof(raw));
+                os_ << nl;
+            }
+            else
+            {
+                if (used_ + 192 > bufSize_) flushBuffer(false);
+                append(x);
+                buf_[used_++] = ' ';
+                append(cell);
+                buf_[used_++] = '\n';
+            }
+        }
+        if (!binary()) flushBuffer(false);
+        os_ << token::END_LIST << nl;
+        IOobject::writeEndDivider(os_);
+    }
+
+
+private:
+
+    void append(const Foam::scalar v)
+    {
+        used_ = std::to_chars
+        (
+            buf_ + used_, buf_ + bufSize_, v,
+            std::chars_format::general, precision_
+        ).ptr - buf_;
+    }
+
+    void append(const Foam::label v)
+    {
+        used_ = std::to_chars(buf_ + used_, buf_ + bufSize_, v).ptr - buf_;
+    }
+
+    void append(const Foam::vector& v)
+    {
+        buf_[used_++] = '(';
+        append(v.x());
+        buf_[used_++] = ' ';
+        append(v.y());
+        buf_[used_++] = ' ';
+        append(v.z());
+        buf_[used_++] = ')';
+    }
+};
 
 } // End anonymous namespace
 
@@ -331,11 +512,13 @@ void Foam::mppic1D::mppicColumn::writeParcels() const
     const fileName local(cloud::prefix/cloudName_);
     auto io = [&](const word& name)
     {
-        return IOobject
+        IOobject io
         (
             name, mesh.time().timeName(), local, mesh,
             IOobject::NO_READ, IOobject::NO_WRITE, false
         );
+        mkDir(io.path());
+        return io;
     };
 
     // The cloud in the "positions" layout of passiveParticleCloud, which
@@ -369,43 +552,36 @@ void Foam::mppic1D::mppicColumn::writeParcels() const
             IOstream::UNCOMPRESSED, true
         );
     }
-    writeParcelList
-    (
-        io("positions"), "Cloud<passiveParticle>", n,
-        [&](Ostream& os, const label p)
-        {
-            os  << column_.position(x[p]) << token::SPACE
-                << column_.cellOrder()[column_.cellOf(x[p])];
-        }
-    );
+    parcelListWriter(io("positions"), "Cloud<passiveParticle>")
+        .writePositions
+        (
+            n,
+            [&](const label p, vector& pos, label& cell)
+            {
+                pos = column_.position(x[p]);
+                cell = column_.cellOrder()[column_.cellOf(x[p])];
+            }
+        );
 
     // The exact axial state, read back by a restart
     const vector& e = column_.axisDir();
-    writeParcelList
-    (
-        io("axialPosition"), "scalarField", n,
-        [&](Ostream& os, const label p) { os << x[p]; }
-    );
-    writeParcelList
-    (
-        io("U"), "vectorField", n,
-        [&](Ostream& os, const label p) { os << v[p]*e; }
-    );
-    writeParcelList
-    (
-        io("d"), "scalarField", n,
-        [&](Ostream& os, const label p) { os << 2*parcels_.radius()[p]; }
-    );
-    writeParcelList
-    (
-        io("nParticle"), "scalarField", n,
-        [&](Ostream& os, const label p) { os << parcels_.nParticle()[p]; }
-    );
-    writeParcelList
-    (
-        io("typeId"), "labelField", n,
-        [&](Ostream& os, const label p) { os << parcels_.typeId()[p]; }
-    );
+    parcelListWriter(io("axialPosition"), "scalarField")
+        .writeList<scalar>(n, [&](const label p) { return x[p]; });
+    parcelListWriter(io("U"), "vectorField")
+        .writeList<vector>(n, [&](const label p) { return vector(v[p]*e); });
+    parcelListWriter(io("d"), "scalarField")
+        .writeList<scalar>
+        (
+            n,
+            [&](const label p) { return scalar(2*parcels_.radius()[p]); }
+        );
+    parcelListWriter(io("nParticle"), "scalarField")
+        .writeList<scalar>
+        (
+            n, [&](const label p) { return parcels_.nParticle()[p]; }
+        );
+    parcelListWriter(io("typeId"), "labelField")
+        .writeList<label>(n, [&](const label p) { return parcels_.typeId()[p]; });
 }
 
 
