@@ -78,7 +78,8 @@ def test_separated():
           "(alpha.large 0.35 level %.4f m vs static bed %.4f m)"
           % (f["large_top_level"], bed["large_top_level_grid"]))
     # Near packing and at rest (lone parcels may hover above the bed top
-    # with P_s > 0, DESIGN 3; the bed itself is judged, as problem 8's)
+    # with P_s > 0, doc/scheme.md 7.2; the bed itself is judged, as
+    # problem 8's)
     check("binary.belowPacking30s", f["max_theta"] < 0.7,
           "(max theta %.4f < alphaPacked 0.7; wall cell %.4f, static bed %.4f)"
           % (f["max_theta"], f["wall_theta"], bed["wall_theta_grid"]))

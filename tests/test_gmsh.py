@@ -113,8 +113,8 @@ def main():
           "|diff| %.4f < one cell %.4f m)" % (mg["level"], mu["level"], d, w))
     # at rest: every parcel in the bed (below its top, the theta = 0.1
     # level, as for A) below 1e-4 m/s, as in the uniform run; parcels that
-    # levitate above the bed top are listed (a known artefact, DESIGN.md:
-    # with P_s > 0 single parcels levitate above a bed top)
+    # levitate above the bed top are listed (a known artefact, doc/scheme.md
+    # 7.2: with P_s > 0 single parcels levitate above a bed top)
     x, a = foamio.profile(g, 60)
     top = stability.level_from_bottom(x, a, 0.1)
     bed = mg["x"] < top

@@ -104,7 +104,7 @@ def test_granular():
     # Early fronts against the drift-flux solution [53]-[54]: the top edge
     # A (theta0/2 level) within one cell; the lower profile (rarefaction
     # fan) by its 0.75 and 0.1 theta0 levels within the one-cell smearing of
-    # the first-order [33] and the S weights (DESIGN.md)
+    # the first-order [33] and the S weights (doc/scheme.md 8.5)
     import granularSedimentation as gs
     dx = 1.0/50
     for t in (2, 5):

@@ -99,7 +99,7 @@ def main():
     # the written multiset must be identical at every time (exact equality,
     # the files hold 17 digits). The gas mass is conserved by the scheme's
     # flux form; in double precision over 140 steps it drifts at the 1e-14
-    # level (DESIGN.md section 2); 1e-12 leaves 100x for round-off, while a
+    # level (doc/scheme.md 7.1); 1e-12 leaves 100x for round-off, while a
     # wall-flux or continuity error would show at ~u dt/L ~ 1e-5.
     exact, drift, ntot, nt = conservation(cases[3e-3])
     testlib.check("particle_number_exact", exact,

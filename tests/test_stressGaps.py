@@ -4,8 +4,8 @@ With the paper's force (stressInterpolation face) an empty segment between
 two occupied ones leaves its two cells uncoupled. The solver warns at each
 write when such a gap carries a stress jump of more than a tenth of the
 weight it would hold (mppicColumn::stressGaps), five or more of them (one
-to a few are single parcels levitating above a bed top, DESIGN.md's known
-artefact):
+to a few are single parcels levitating above a bed top, a known artefact,
+doc/scheme.md 7.2):
 - Ps = 500 (granular sedimentation, 500 parcels, 60 s): the bed rests on a
   saw-tooth stress, wall theta 0.31 against the static bed's 0.44; the
   warning is in the log; with stressInterpolation sparse the bed is the

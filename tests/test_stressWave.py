@@ -48,8 +48,8 @@ def main():
     mg, mv = sw.measure(gas), sw.measure(vac)
 
     # Speed at 80 cells, dt 2e-3: the scheme's spatial error is about -0.8%
-    # here (DESIGN.md: -1.8%, -0.8%, -0.24% at 40, 80, 160 cells; measured
-    # -0.81%). 1% bounds it with 0.2% to spare; a wrong modulus (tau/theta
+    # here (doc/scheme.md 8.3: -1.8%, -0.8%, -0.24% at 40, 80, 160 cells;
+    # measured -0.81%). 1% bounds it with 0.2% to spare; a wrong modulus (tau/theta
     # for d tau/d theta: -15%) or a missing 1/theta_f in [35] (-55%) fails.
     err = mg["speed"] / sw.C_C - 1
     testlib.check("stress_wave_speed_80cells", abs(err) < 1e-2,
@@ -79,7 +79,7 @@ def main():
     # identical multiset at every written time (17-digit files, exact). The
     # gas mass: the scheme's flux form [14] conserves it exactly, so only
     # round-off may show; 1e-12 relative over 1500 steps is 100x the 1e-14
-    # of DESIGN.md section 2, while a wall-flux error would show at ~1e-5.
+    # of doc/scheme.md 7.1, while a wall-flux error would show at ~1e-5.
     exact, drift, ntot, nt = conservation(gas)
     testlib.check("particle_number_exact", exact,
                   "%.17g particles at each of %d written times" % (ntot, nt))

@@ -26,7 +26,7 @@ the solver's internals, and compared with validation/driftflux.py:
   value (0.0524 m/s);
 - small-only zone theta: mean alpha.small on the cells between the two top
   interfaces, two cells clear of each (0.1296);
-- small particles' velocity inside the mixture (DESIGN's "0.022"; not an
+- small particles' velocity inside the mixture (scheme.md 8.6's "0.022"; not an
   interface): mean U of the small parcels in the cells where both species
   hold their mixture value;
 - at 30 s: layers separated, large below small (centroids, overlap), their
@@ -220,7 +220,7 @@ def measure_fronts(case, ref):
     out["small_zone_theta"] = float(np.mean(vals))
     out["small_zone_theta_std"] = float(np.std(vals))
     out["small_zone_cells"] = len(vals)
-    # Small parcels inside the mixture (DESIGN's 0.022): parcels in cells
+    # Small parcels inside the mixture (0.022, doc/scheme.md 8.6): parcels in cells
     # where both species are within 2% of 0.1, window TOP_WINDOW
     vs = []
     for t in times_in(case, (0.5, 2.0)):
@@ -263,7 +263,7 @@ def measure_final(case, t=30.0):
     p = foamio.parcels(case, t)
     v = np.abs(p["U"][:, 1])
     out["max_parcel_speed"] = float(v.max())
-    # with P_s > 0 a lone parcel can hover above a bed top (DESIGN 3):
+    # with P_s > 0 a lone parcel can hover above a bed top (doc/scheme.md 7.2):
     # "at rest" is judged on the parcels inside the bed
     inside = p["axialPosition"] < out["total_top_level"]
     out["max_bed_parcel_speed"] = float(v[inside].max())
@@ -275,7 +275,7 @@ def grid_average(profile, ncells, nsub=200):
     """Cell values theta_i = (1/dx) int theta(x) S_i(x) dx of a continuous
     profile with the solver's hat weights on a uniform 1 m column: hats
     between cell centres, the half cell at each wall folded into the wall
-    cell (DESIGN section 2), i.e. what parcels sampling the profile give."""
+    cell (doc/scheme.md 4.1), i.e. what parcels sampling the profile give."""
     dx = 1.0/ncells
     xc = (np.arange(ncells) + 0.5)*dx
     xs = (np.arange(ncells*nsub) + 0.5)*dx/nsub
@@ -453,7 +453,7 @@ def main():
         m["clear_small_speed"], "0.080 (does not follow from table 6)")
     add("small-only zone theta", ref["small_zone_theta"],
         m["small_zone_theta"], "0.35 peak (needs theta 0.2 per size)")
-    add("small particles' fall speed in the mixture [m/s] (DESIGN 0.022)",
+    add("small particles' fall speed in the mixture [m/s] (scheme.md 8.6: 0.022)",
         ref["small_in_mixture_speed"], m["small_in_mixture_speed"])
     for n, mm in mf.items():
         case = "%d cells, %d parcels/species, dt 5e-4, to 3 s" % (n, 5*n)

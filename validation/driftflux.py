@@ -2,7 +2,7 @@
 
 Every number the validation scripts and tests compare the solver against is
 computed here, from the physics of Andrews & O'Rourke (1996) (equation numbers
-[n] are the paper's) and the parameters recovered in DESIGN.md section 3.
+[n] are the paper's) and the parameters of doc/scheme.md section 8.
 Pure functions only; the ``__main__`` block prints a table of all values.
 Run with ``/usr/bin/python3`` (needs numpy and scipy).
 
@@ -13,7 +13,7 @@ Conventions
   speeds ``lambda``) are SIGNED, x-up: a falling particle has ``v < 0``.
 * Names ending in ``speed`` or ``fall_speed`` that refer to a fall are
   POSITIVE downward magnitudes; ``terminal_velocity`` also returns the fall
-  speed as a positive number (0.1 m/s for problems 5-9), as DESIGN prints it.
+  speed as a positive number (0.1 m/s for problems 5-9), as doc/scheme.md gives it.
 * The slip ``w_k = u_G - v_k`` is positive for a settling particle.
 * Species-indexed arrays keep the caller's order; internally the species are
   sorted by decreasing terminal velocity ("fastest first").
@@ -79,8 +79,8 @@ tracer velocity of species j in zone j-1, its upper end with ``lambda_max``
 of zone j.  Monotonicity of lambda along each curve (rarefaction admissible)
 and the ordering of the fans are checked and reported.
 
-DESIGN.md numbers: reproduced or not
-------------------------------------
+doc/scheme.md section 8 numbers: reproduced or not
+--------------------------------------------------
 Reproduced (to the printed digits): terminal velocity 0.1 m/s; problem 5
 c_m 29.58 / 29.52 m/s, period 0.06775 s, discrete periods 0.0695 s and
 0.0682 s, damping 0.422 per period, limit 0.0678 s; problem 6 c_c 0.1183 m/s;
@@ -96,7 +96,7 @@ Notes and numbers that are NOT reproduced as stated:
   0.09976 m/s.  With the Re^(2/3) term (and the ratio kept) 0.09891 m/s.
 * Problem 8: C reaches the wall at t = x0/v_inf = 5.005 s (5.000 s without
   the density ratio), i.e. not strictly "before 5 s"; at 5 s C is at 0.0005 m
-  (ratio kept), which is 0.0 at DESIGN's precision.
+  (ratio kept), which is 0.0 at the precision of doc/scheme.md 8.5.
 * Problem 9, "small/mixture interface 0.022 m/s": no interface of the
   drift-flux solution moves at 0.022 m/s.  0.0221 m/s is the fall speed of
   the SMALL particles inside the initial mixture (|v_small(mixture)|,
@@ -118,7 +118,7 @@ Notes and numbers that are NOT reproduced as stated:
   the Re term the slips still decouple (D_k w_k = eps g b for each k), so the
   per-species scalar root solve is exact; fsolve is needed only for the zone
   compositions behind each interface.
-* The paper's own statements that DESIGN already flags (0.080 m/s, peak
+* The paper's own statements that doc/scheme.md 8.6 flags (0.080 m/s, peak
   0.35 in problem 9) are not targets here.
 """
 
@@ -795,7 +795,7 @@ def multispecies_profile(x, t: float, theta0, radii, x_lo: float = 0.5, x_hi: fl
 # --------------------------------------------------------------------------
 def small_in_mixture_fall_speed(theta0=(0.1, 0.1), radii=(R_SMALL_5_9, R_LARGE_9),
                                 medium: Medium = PROBLEMS_5_9) -> float:
-    """|v_small| in the initial binary mixture (DESIGN's "small/mixture 0.022";
+    """|v_small| in the initial binary mixture (doc/scheme.md 8.6, "small/mixture 0.022";
     not an interface speed, see module docstring)."""
     k = int(np.argmin([terminal_velocity(rk, medium) for rk in radii]))
     return -float(species_velocities(theta0, radii, medium)[k])
@@ -919,7 +919,7 @@ def stress_wave_speed(theta0: float = 0.2, p_s: float = 5.0, theta_cp: float = 0
 # Table
 # --------------------------------------------------------------------------
 def reference_table() -> List[Tuple[str, str, float, str]]:
-    """(problem, quantity, value, DESIGN value or note) rows of all references."""
+    """(problem, quantity, value, doc/scheme.md value or note) rows of all references."""
     rows: List[Tuple[str, str, float, str]] = []
     add = rows.append
     p, pd = PROBLEMS_5_9, PROBLEMS_5_9.with_(keep_density_ratio=False)
@@ -985,6 +985,6 @@ def reference_table() -> List[Tuple[str, str, float, str]]:
 
 
 if __name__ == "__main__":
-    print(f"{'prob':<5}{'quantity':<48}{'value':>14}   DESIGN / note")
+    print(f"{'prob':<5}{'quantity':<48}{'value':>14}   scheme.md / note")
     for prob, name, value, note in reference_table():
         print(f"{prob:<5}{name:<48}{value:>14.6g}   {note}")

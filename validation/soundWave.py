@@ -56,7 +56,7 @@ TUTORIAL = os.path.join(ROOT, "tutorials", "soundWave")
 SCRATCH = os.path.join(ROOT, "build", "validation", "soundWave")
 RESULTS = os.path.join(HERE, "results")
 
-# Problem parameters (the tutorial's dictionaries; DESIGN.md section 3)
+# Problem parameters (the tutorial's dictionaries; doc/scheme.md section 8.2)
 L = 1.0                 # column length [m]
 WAVELENGTH = 2.0 * L    # half-wavelength mode
 THETA = 0.2

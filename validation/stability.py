@@ -6,7 +6,7 @@ mixture; a matrix of runs, each checked from the written files.
 Every run is built here from scratch (dictionaries written by this script,
 mesh by blockMesh), so the matrix does not depend on the tutorials' current
 state; the base settings are those of the paper's problems 5, 7, 8, 9, 10
-(DESIGN.md section 3).  Runs go to build/validation/stability/<name>/.
+(doc/scheme.md section 8).  Runs go to build/validation/stability/<name>/.
 
 Checked for every run, at every written time (the invariants):
 
@@ -460,7 +460,7 @@ def chk(label, ours, ref, tol, ok=None, unit="", rel=False):
 def top_edge(case, spec, t):
     """Problem 8: top edge A (theta = 0.1 level) at time t vs drift flux;
     tolerance one cell (the shock is captured over about one cell at the
-    first-order [33]; DESIGN.md)."""
+    first-order [33]; doc/scheme.md 8.5)."""
     if not has_time(case, t):
         return []
     x, a = foamio.profile(case, t)
@@ -526,10 +526,10 @@ def static_bed(case, spec, total_volume=0.1):
 
 
 def at_rest(case, spec, vmax=1e-4):
-    """Bed at rest at the last time: max parcel speed < 1e-4 m/s (DESIGN.md:
+    """Bed at rest at the last time: max parcel speed < 1e-4 m/s (doc/scheme.md 8.5:
     holds from about 50 s in problem 8), except for stray parcels, at most
     1% of them (at least two allowed: a bed top has two segments beside a
-    centre): DESIGN.md's known artefact of
+    centre): the known artefact (doc/scheme.md 7.2) of
     P_s > 0, single parcels that levitate above a bed top (one parked on a
     cell centre flips between the two segments beside it). The strays are
     counted and listed; the bed itself must be still."""
@@ -623,7 +623,7 @@ def slug_velocity_high_courant(case, spec):
 def sound_mode(case, spec):
     """Problem 5: the probed wall-cell pressure follows the backward-Euler
     standing mode p' = -rho_m c U |z|^n sin(n atan a) cos(k x), a = 2 C
-    sin(k dx/2), C = c_m dt/dx (DESIGN.md; the scheme reproduces its period
+    sin(k dx/2), C = c_m dt/dx (doc/scheme.md 8.2; the scheme reproduces its period
     and damping to 1e-4, validation/soundWave.py).  Tolerance: 2% of the
     amplitude rho_m c U over the run, which allows the 1e-4 period error to
     accumulate over 6 periods (~0.4%) and the parcel-sampling and

@@ -3,7 +3,7 @@
 
 Runs tutorials/stressWave and its variants in scratch copies under
 build/validation/stressWave/: 40 and 80 cells at dt 2e-3, 1e-2, 2e-2 s
-(table 3), 160 cells at dt 2e-3 (DESIGN's third resolution), each with the
+(table 3), 160 cells at dt 2e-3 (the third resolution of doc/scheme.md 8.3), each with the
 paper's gas (adiabatic, p_ref 1e6); the vacuum of Gidaspow's analysis
 (equationOfState none) at 40/80/160 cells; and, as a sensitivity check, 4x
 the parcels at 40 and 80 cells.
@@ -30,7 +30,7 @@ with the cell phase of the front (period dx/c_c = 0.1 s on 80 cells); 0.1 s
 samples alias it.
 
 Reference: c_c = sqrt(G(theta_0)/rho_s), G = P_s theta_cp/(theta_cp - theta_0)^2
-([45], [46]) = 0.1183 m/s; paper 0.1176 m/s; DESIGN.md expects -1.8% (40
+([45], [46]) = 0.1183 m/s; paper 0.1176 m/s; doc/scheme.md 8.3 expects -1.8% (40
 cells), -0.8% (80), -0.24% (160) at dt 2e-3.
 
 Writes validation/results/stressWave.json, stressWave_profiles.png (figure
@@ -64,7 +64,7 @@ STEP = 0.02             # theta' / theta_0
 X_LO, X_HI = 0.45, 0.55  # the step
 C_C = driftflux.stress_wave_speed(THETA0, 5.0, 0.7, 1000.0)
 PAPER = 0.1176
-DESIGN_ERROR = {40: -0.018, 80: -0.008, 160: -0.0024}   # at dt 2e-3
+EXPECTED_ERROR = {40: -0.018, 80: -0.008, 160: -0.0024}   # at dt 2e-3, doc/scheme.md 8.3
 SAMPLE_INTERVAL = 0.02   # front measurement (singleGraph samples)
 FIELD_INTERVAL = 0.5     # time directories
 END_TIME = 3.0
@@ -224,13 +224,13 @@ def row_for(cells, dt, gas, factor, m, wall):
     r = {"problem": "6 stress wave", "quantity": "stress wave speed c_c = slope/2 [m/s]",
          "case": case_label(cells, dt, gas, factor), "analytic": C_C, "paper": PAPER,
          "ours": m["speed"], "error": m["speed"] / C_C - 1.0, "wall_time": wall}
-    if gas == "gas" and dt == 2e-3 and cells in DESIGN_ERROR and (cells < 160) == (factor == 1):
-        r["expected_error"] = DESIGN_ERROR[cells]
+    if gas == "gas" and dt == 2e-3 and cells in EXPECTED_ERROR and (cells < 160) == (factor == 1):
+        r["expected_error"] = EXPECTED_ERROR[cells]
     return r
 
 
 def markdown(rows):
-    lines = ["| case | analytic [m/s] | paper | ours [m/s] | error | DESIGN | wall [s] |",
+    lines = ["| case | analytic [m/s] | paper | ours [m/s] | error | scheme.md 8.3 | wall [s] |",
              "|---|---|---|---|---|---|---|"]
     for r in rows:
         exp = r.get("expected_error")

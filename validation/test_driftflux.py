@@ -1,7 +1,7 @@
 """Self-test of validation/driftflux.py.
 
 Run: /usr/bin/python3 validation/test_driftflux.py
-Checks that the reference values reproduce the DESIGN.md numbers within the
+Checks that the reference values reproduce the doc/scheme.md numbers within the
 rounding of the printed number, plus internal consistency (jump conditions,
 volume conservation, exact derivatives against finite differences, and a
 coarse finite-volume solution of the same conservation laws).  Prints
@@ -182,7 +182,7 @@ def test_binary_separation():
     near("clear/small 0.052", ref["clear_small_speed"], 0.052, 5e-4)
     near("large top edge 0.155", ref["large_top_edge_speed"], 0.155, 5e-4)
     near("small-only zone theta 0.130", ref["small_zone_theta"], 0.130, 5e-4)
-    near("small in mixture 0.022 (DESIGN 'small/mixture')", ref["small_in_mixture_speed"], 0.022, 5e-4)
+    near("small in mixture 0.022 (scheme.md 'small/mixture')", ref["small_in_mixture_speed"], 0.022, 5e-4)
     refd = d.binary_separation_reference(PD)
     near("large top edge 0.155 (ratio dropped)", refd["large_top_edge_speed"], 0.155, 5e-4)
     near("clear/small 0.052 (ratio dropped)", refd["clear_small_speed"], 0.052, 5e-4)
