@@ -369,8 +369,8 @@ static void testIdentities(const Time& runTime, mppicColumn& model)
 
         if (model.thetaF()[k] > 0)
         {
-            // Identities of the coefficients (DESIGN.md): E = C/theta_f,
-            // D + E = 1
+            // Identities of the coefficients (doc/scheme.md section 3.4):
+            // E = C/theta_f, D + E = 1
             const scalar c = model.coeffC()[k], e = model.coeffE()[k];
             if (mag(e - c/model.thetaF()[k]) > 1e-12*max(e, 1e-30)
              || mag(model.coeffD()[k] + e - 1) > 1e-12)

@@ -44,7 +44,8 @@ void Foam::mppic1D::blockTridiagonal2::solve(Field<vector2D>& x)
     x.setSize(n);
     if (!n) return;
 
-    // Forward elimination: work_i = (D_i - L_i work_{i-1}... )^-1 U_i
+    // Forward elimination: with P_i = D_i - L_i work_{i-1},
+    // work_i = P_i^-1 U_i and y_i = P_i^-1 (R_i - L_i y_{i-1})
     tensor2D Dinv = inv(diag_[0]);
     work_[0] = Dinv & upper_[0];
     y_[0] = Dinv & source_[0];

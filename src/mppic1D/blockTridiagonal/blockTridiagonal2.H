@@ -87,10 +87,6 @@ public:
         Field<tensor2D>& diag() { return diag_; }
         Field<tensor2D>& upper() { return upper_; }
         Field<vector2D>& source() { return source_; }
-        const Field<tensor2D>& lower() const { return lower_; }
-        const Field<tensor2D>& diag() const { return diag_; }
-        const Field<tensor2D>& upper() const { return upper_; }
-        const Field<vector2D>& source() const { return source_; }
 
         //- Solve; the system's blocks and source are left intact
         void solve(Field<vector2D>& x);

@@ -36,7 +36,7 @@ Description
     are \f$ S_{k-1} = (x_k - x)/h_k \f$, \f$ S_k = 1 - S_{k-1} \f$ with
     \f$ h_k = x_k - x_{k-1} \f$; in the wall half cells the hat is folded
     into the wall cell (\f$ S = 1 \f$), so \f$ \sum_i S_i = 1 \f$ everywhere
-    (DESIGN.md, walls).
+    (doc/scheme.md sections 2 and 4.1).
 
 SourceFiles
     columnMesh.C
@@ -137,12 +137,10 @@ public:
 
             const fvMesh& mesh() const { return mesh_; }
             label nCells() const { return xc_.size(); }
-            label nFaces() const { return xf_.size(); }
             direction axis() const { return axis_; }
             const vector& axisDir() const { return axisDir_; }
             const labelList& cellOrder() const { return cellOrder_; }
             const labelList& cellProc() const { return cellProc_; }
-            const labelList& columnIndex() const { return columnIndex_; }
 
             //- Column face k of a processor-patch face (lower face of the
             //  local cell when k equals its column index)

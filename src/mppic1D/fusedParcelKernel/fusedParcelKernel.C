@@ -152,7 +152,7 @@ __attribute__((always_inline)) inline void moveUniformLoop
 {
     // Short loops rather than one long one: each iteration's chain
     // of dependent operations is short, so the processor overlaps many
-    // (one long loop measured 1.5x slower). The tables are read only and
+    // (one long loop runs about 1.5x slower). The tables are read only and
     // the arrays distinct.
     label c[Foam::mppic1D::fusedParcelKernel::maxChunk];
     scalar ex[Foam::mppic1D::fusedParcelKernel::maxChunk];

@@ -19,7 +19,7 @@ Class
 Description
     The 1D MP-PIC model of Andrews & O'Rourke (1996): a gas on the staggered
     column grid and a cloud of parcels, advanced together by the paper's
-    implicit scheme (DESIGN.md section 2), one step per evolve():
+    implicit scheme (doc/scheme.md section 3), one step per evolve():
 
     -# provisional positions \f$ \tilde x = x^n + v^n \Delta t \f$ [24];
     -# grid state at n: \f$ p^n \f$ [22], \f$ \tau^n \f$ [7] from
@@ -40,7 +40,7 @@ Usage
     constant/cloudProperties:
     \table
         Property     | Description                        | Required | Default
-        cloudName    | name of the lagrangian/ folder     | no  | cloud
+        cloudName    | name of the lagrangian/ folder     | no  | particles
         rho          | particle material density [kg/m3]  | yes |
         restitution  | wall restitution coefficient e     | no  | 0
         sortInterval | steps between sorts of the parcels along the
@@ -206,10 +206,8 @@ private:
             //- Particle correction flux Q = theta du_s [42], per face
             scalarField Q_;
 
-            //- theta~ of the grid system, per cell
-            scalarField thetaTilde_;
-
-            //- theta at the provisional positions, per cell
+            //- theta at the provisional positions [40], per cell: the
+            //  source of the particle continuity rows [39]
             scalarField thetaX_;
 
             //- Relative residual of the grid solve
@@ -257,8 +255,8 @@ private:
             //- Per face: gas velocity at n, parcel sums
             scalarField uF_, sVol_, sR_, sDr_, sDv_, sFr_;
 
-            //- Per face: coefficients [A1]-[A6] and theta_f [27b]
-            scalarField cA_, cB_, cC_, cD_, cE_, cF_, thetaF_;
+            //- Per face: coefficients [A1]-[A5] and theta_f [27b]
+            scalarField cA_, cB_, cC_, cD_, cE_, thetaF_;
 
             //- Per face: fluxes linear in the unknowns of the two cells:
             //  M = m0 + mL & X_L + mR & X_R, likewise Q
@@ -385,6 +383,10 @@ private:
         //- Per-species volume fractions
         void speciesVolumeFractions(PtrList<scalarField>& thetas) const;
 
+        //- theta^n from the parcels as they are held (start, restart);
+        //  the fused pass's sums and the gas state are formed again
+        void updateTheta();
+
         // Stages of a step
 
             //- Segment of x~ [24], hat weight, and D_p [6] of m parcels
@@ -491,23 +493,10 @@ public:
 
             const columnMesh& column() const { return column_; }
             const parcelArrays& parcels() const { return parcels_; }
-            parcelArrays& parcels() { return parcels_; }
-            const PtrList<particleSpecies>& species() const
-            {
-                return species_;
-            }
-            const gasStateModel& gas() const { return *gas_; }
-            const dragModel& drag() const { return *drag_; }
-            const solidsStressModel& stress() const { return *stress_; }
             scalar rhoS() const { return rhoS_; }
-            scalar gx() const { return gx_; }
-            const scalarField& a() const { return a_; }
             const scalarField& M() const { return M_; }
             const scalarField& theta() const { return theta_; }
             const scalarField& Q() const { return Q_; }
-            const scalarField& thetaTilde() const { return thetaTilde_; }
-            const scalarField& thetaX() const { return thetaX_; }
-            const scalarField& pressure() const { return p_; }
             const scalarField& pTilde() const { return pTilde_; }
             const scalarField& tauTilde() const { return tauTilde_; }
             const scalarField& coeffA() const { return cA_; }
@@ -515,7 +504,6 @@ public:
             const scalarField& coeffC() const { return cC_; }
             const scalarField& coeffD() const { return cD_; }
             const scalarField& coeffE() const { return cE_; }
-            const scalarField& coeffF() const { return cF_; }
             const scalarField& thetaF() const { return thetaF_; }
             const scalarField& uTilde() const { return uT_; }
 
@@ -537,9 +525,6 @@ public:
             //- Real particles and parcels over all processors
             scalar totalParticles() const;
             label totalParcels() const;
-
-            //- Recompute theta^n from the parcels (after editing them)
-            void updateTheta();
 
 
         // Evolution
@@ -568,9 +553,6 @@ public:
 
             //- True when started from a written time's parcels
             bool restarted() const { return restarted_; }
-
-            //- True when each step makes one pass over the parcels
-            bool fused() const { return fused_; }
 
             //- Report the cost of the stages so far (ns per parcel-step,
             //  us per grid solve)

@@ -273,7 +273,7 @@ Foam::label Foam::mppic1D::mppicColumn::stressGaps() const
 void Foam::mppic1D::mppicColumn::warnStressGaps() const
 {
     // One to a few gaps are the single parcels that levitate above a bed
-    // top (DESIGN.md's known artefact); a saw-tooth has many
+    // top (doc/scheme.md section 7.2); a saw-tooth has many
     if (stressForce_ != stressForce::face) return;
     const label gaps = stressGaps();
     if (gaps >= 5)

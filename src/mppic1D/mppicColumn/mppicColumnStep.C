@@ -14,8 +14,9 @@ License
     option) any later version. See <http://www.gnu.org/licenses/>.
 
 Description
-    One time step of the MP-PIC scheme (DESIGN.md section 2). Equation
-    numbers [n] are those of Andrews & O'Rourke (1996).
+    One time step of the MP-PIC scheme (doc/scheme.md section 3; the walls
+    section 4). Equation numbers [n] are those of Andrews & O'Rourke
+    (1996).
 
     Sign convention: x points up and gx_ is the signed axial gravity, so
     the paper's -g is +gx_ here.
@@ -44,7 +45,8 @@ void Foam::mppic1D::mppicColumn::gridStateAtN()
     }
 
     // Cell values padded with a ghost at each end (index = cell + 1); the
-    // ghosts repeat the wall cells, which [33] takes for the half cells
+    // ghosts repeat the wall cells, which [31] and [33] take for the half
+    // cells
     forAll(theta_, i)
     {
         padEps_[i + 1] = 1 - theta_[i];
@@ -363,7 +365,6 @@ void Foam::mppic1D::mppicColumn::solveGrid(const scalar dt)
         cC_[k] = C;
         cD_[k] = Df;
         cE_[k] = E;
-        cF_[k] = F;
 
         // Gas momentum [36]: M = m0 + mL & X_l + mR & X_k
         vector2D mL(Zero), mR(Zero);
@@ -448,7 +449,6 @@ void Foam::mppic1D::mppicColumn::solveGrid(const scalar dt)
     forAll(X_, i)
     {
         const scalar b = X_[i].y();
-        thetaTilde_[i] = b;
         pTilde_[i] = p0[i] + pa_[i]*X_[i].x() + pb_[i]*b;
         tauTilde_[i] = stress ? t0[i] + G_[i]*b : 0;
     }
@@ -510,20 +510,21 @@ void Foam::mppic1D::mppicColumn::solveGrid(const scalar dt)
 
 void Foam::mppic1D::mppicColumn::interpolateStress()
 {
-    // The paper's force on a parcel in segment k is the stress gradient
-    // across face k alone. Where segments alternate full and empty the
-    // cells either side of an empty one are not coupled, and a bed can
-    // come to rest held up by a saw-tooth stress (Ps 500: wall theta 0.31
-    // for 0.44), or a fine grid cluster into every other segment. Here
-    // the stress acceleration is also interpolated between the segments'
-    // midpoints, towards an empty neighbour taking that segment's gradient
-    // over the mean theta of its two cells; with sparse only towards a
-    // neighbour holding less than half the own segment's particles, by
-    // 1 - 2 theta_f(neighbour)/theta_f(own), so that evenly filled
-    // segments (a bed) keep the paper's force. The blend is explicit (the
-    // grid solve does not foresee it): at a stiff bed top it keeps some
-    // parcels moving (problem 8: 27 of 500 at up to 2 mm/s at 60 s, where
-    // the face force rests; 419 with 1 - theta_f ratio)
+    // doc/scheme.md section 5.2. The paper's force on a parcel in segment
+    // k is the stress gradient across face k alone. Where segments
+    // alternate full and empty the cells either side of an empty one are
+    // not coupled, and a bed can come to rest held up by a saw-tooth
+    // stress (Ps 500: wall theta 0.31 for 0.44), or a fine grid cluster
+    // into every other segment. Here the stress acceleration is also
+    // interpolated between the segments' midpoints, towards an empty
+    // neighbour taking that segment's gradient over the mean theta of its
+    // two cells; with sparse only towards a neighbour holding less than
+    // half the own segment's particles, by 1 - 2 theta_f(neighbour)/
+    // theta_f(own), so that evenly filled segments (a bed) keep the
+    // paper's force. The blend is explicit (the grid solve does not
+    // foresee it): at a stiff bed top it keeps some parcels moving
+    // (problem 8: 27 of 500 at up to 2 mm/s at 60 s, where the face force
+    // rests; a factor 1 - theta_f ratio would leave 419 moving)
     const label N = column_.nCells();
     const scalarField& h = column_.h();
     scalarField accT(N + 1, Zero);
@@ -732,12 +733,13 @@ void Foam::mppic1D::mppicColumn::evolve()
     const scalar dt = column_.mesh().time().deltaTValue();
     const label N = column_.nCells();
 
-    // Size the work arrays (no allocation once sized)
+    // Size the per-cell and per-face arrays kept between steps (at the
+    // first step; the stages' temporaries are allocated per step)
     dt_ = dt;
     if (system_.size() != N)
     {
         for (scalarField* f : {&p_, &pa_, &pb_, &pTilde_, &tauTilde_,
-            &thetaX_, &thetaTilde_})
+            &thetaX_})
         {
             f->setSize(N, Zero);
         }
@@ -748,7 +750,7 @@ void Foam::mppic1D::mppicColumn::evolve()
             f->setSize(N + 2, Zero);
         }
         for (scalarField* f : {&uF_, &sVol_, &sR_, &sDr_, &sDv_, &sFr_,
-            &cA_, &cB_, &cC_, &cD_, &cE_, &cF_, &thetaF_, &m0_, &q0_,
+            &cA_, &cB_, &cC_, &cD_, &cE_, &thetaF_, &m0_, &q0_,
             &uT_, &acc_})
         {
             f->setSize(N + 1, Zero);
@@ -760,9 +762,7 @@ void Foam::mppic1D::mppicColumn::evolve()
         system_.resize(N);
     }
 
-    // Keep the parcels sorted along the column: the run-length sums then
-    // touch memory once per segment. Scheduled by the time index, so a
-    // restart sorts at the same steps as the uninterrupted run
+    // Wall time of the stages (reportTiming)
     typedef std::chrono::steady_clock clock;
     auto seconds = [](clock::time_point a, clock::time_point b)
     {
@@ -779,6 +779,9 @@ void Foam::mppic1D::mppicColumn::evolve()
         fusedPass(dt, false);
     }
 
+    // Keep the parcels sorted along the column: the run-length sums then
+    // touch memory once per segment. Scheduled by the time index, so a
+    // restart sorts at the same steps as the uninterrupted run
     const label timeIndex = column_.mesh().time().timeIndex();
     if (sortInterval_ > 0 && timeIndex % sortInterval_ == 0 && !sorted())
     {

@@ -18,8 +18,8 @@ Description
     four 128-bit ones) and the fixed order in which the run sums add them.
     Lane l of a chunk's sum holds its parcels j = l mod 8 in order, so
     the sum does not depend on the instruction set, and every path that
-    sums a chunk of one segment (thetaRunSum::add, the fused kernel's
-    one-segment path) gives the same bits.
+    sums such a chunk (thetaRunSum::add, faceRunSum::add, the fused
+    kernel's moveInLanes) gives the same bits.
 
     Lanes cross function boundaries as scalar[8] only: the vector type's
     calling convention differs between the function clones.

@@ -22,8 +22,9 @@ Description
 
     Consecutive parcels of one segment (the parcels are kept sorted) add
     into registers, and a segment's total goes to memory once per run. A
-    chunk whose parcels all lie in one segment is summed in eight lanes
-    (vectorised) and the lanes added in a fixed order: the result depends
+    chunk whose parcels lie in one segment, or in two neighbouring ones
+    when they have one volume, is summed in eight lanes (vectorised) and
+    the lanes added in a fixed order: the result depends
     on the parcels and the chunk boundaries only, so every caller (the
     parcel move, a restart) that sums the same parcels in the same chunks
     gets the same bits.

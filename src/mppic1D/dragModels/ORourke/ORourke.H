@@ -110,11 +110,6 @@ public:
             return ReynoldsTerm_;
         }
 
-        virtual bool needsGasState() const
-        {
-            return true;
-        }
-
         virtual void correct(const scalarField& eps);
 
         virtual void D

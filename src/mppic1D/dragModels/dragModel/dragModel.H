@@ -124,12 +124,6 @@ public:
             return false;
         }
 
-        //- True when D depends on the gas density or void fraction
-        virtual bool needsGasState() const
-        {
-            return false;
-        }
-
         //- True when D depends on the radius and the cell's void fraction
         //  only (not on the slip or the gas density at the parcel): the
         //  cloud may then evaluate it once per species and cell

@@ -27,8 +27,9 @@ Description
     continued linearly with the slope at \f$ \theta_l \f$, so that a cell
     that a step overfills gets a large, finite, restoring stress instead of
     a negative one. The default delta 1e-6 keeps beds of weak stress
-    (P_s 0.05 Pa) below close packing; 1e-3 let them settle at
+    (P_s 0.05 Pa) below close packing; with 1e-3 they settle at
     1.014 theta_cp (validation/stability.py, run Ps0.05).
+    doc/scheme.md section 5.3.
 
 Usage
     \table
