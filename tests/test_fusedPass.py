@@ -16,9 +16,13 @@ two-pass scheme (sums, then move; fusedParcelPass false), case by case:
   relative; the terms of the face sums are grouped differently, nothing
   else differs);
 - the log names the pass each case gets, and why two passes: the tertiary
-  mixture's Re^(2/3) drag depends on the slip velocity, and the
-  distributed radii vary within a species.
+  mixture's Re^(2/3) drag depends on the slip velocity (monodisperse and
+  distributed);
+- radii that vary within a species (radiusRange, Stokes drag): two passes,
+  identical to fusedParcelPass false to the last bit, each parcel at its
+  own Stokes terminal velocity (radius_range); one radius: fused.
 """
+import filecmp
 import os
 import re
 
@@ -184,6 +188,92 @@ def reason(sizes, expect):
     check("fusedPass.tertiary.%s.log" % sizes, expect in line, "(%s)" % line)
 
 
+RADIUS_RANGE = """
+cloudName       particles;
+rho             1000;
+species { particles { radius 1.5e-4; } }
+drag { type Stokes; }
+solidsStress { type none; }
+injection
+{
+    layer
+    {
+        species     particles;
+        nParcels    500;
+        start       0.3;
+        end         0.9;
+        nParticle   10;
+        radiusRange (%s);
+    }
+}
+fusedParcelPass %s;
+"""
+
+
+def radius_range():
+    """A dilute layer (theta ~ 1e-7) of radii 0.1-0.2 mm (radiusRange) in
+    Stokes drag: the fused pass would take one radius per species, so the
+    solver takes two passes, as with fusedParcelPass false, and the two
+    runs are identical to the last bit. Physics: by 0.5 s (over 1000
+    relaxation times 1/D) each parcel falls at its own Stokes terminal
+    velocity g (1 - rho_G/rho_s)/D, D = 9 mu/(2 rho_s r^2) with its own r,
+    so the speeds span a factor 4. The scheme's steady state [35] is that
+    velocity for any dt; what is left out is the gas counterflow and the
+    weight of the particles on the gas pressure, a few theta (seen: 5.5e-7,
+    and 5.3e-6 with 10 times the particles), and the spread of rho_G
+    (hydrostatic, 1e-4 of rhoRef, times rho_G/rho_s): 1e-5 bounds the
+    error. The species' radius for all parcels is off by up to 2.25 times.
+    With one radius (radiusRange (r r)) the fused pass is taken."""
+    cases = {}
+    for label, rr, fused in (("spread", "1e-4 2e-4", "true"),
+                             ("spreadTwo", "1e-4 2e-4", "false"),
+                             ("oneRadius", "1.5e-4 1.5e-4", "true")):
+        case = testlib.copy_case("granularSedimentation",
+                                 "radiusRange_" + label)
+        with open(os.path.join(case, "constant", "cloudProperties"), "w") as f:
+            f.write("FoamFile { version 2.0; format ascii; class dictionary;"
+                    " object cloudProperties; }\n"
+                    + RADIUS_RANGE % (rr, fused))
+        ctrl = os.path.join(case, "system", "controlDict")
+        set_entry(ctrl, "endTime", 0.5)
+        set_entry(ctrl, "writeInterval", 0.5)
+        testlib.run(case, "blockMesh")
+        rc, out = testlib.run(case, "mppicDenseFoam")
+        cases[label] = case
+        want = {"spread": "two passes (sums, then move): radii vary within"
+                          " a species",
+                "spreadTwo": "two passes (sums, then move): fusedParcelPass"
+                             " false",
+                "oneRadius": "fused (one pass a step"}[label]
+        line = pass_line(out)
+        check("fusedPass.radiusRange.%s.log" % label, line.startswith(want),
+              "(%s)" % line)
+
+    a, b = cases["spread"], cases["spreadTwo"]
+    files = ["alpha.particles", "alphaRho.air", "alphaRhoUf.air"] + [
+        os.path.join("lagrangian", "particles", f)
+        for f in ("axialPosition", "U", "d", "nParticle")]
+    same = all(filecmp.cmp(os.path.join(a, "0.5", f),
+                           os.path.join(b, "0.5", f), shallow=False)
+               for f in files)
+    check("fusedPass.radiusRange.identical", same,
+          "(fields and parcels at 0.5 s equal those of fusedParcelPass"
+          " false, bitwise)")
+
+    p = foamio.parcels(a, 0.5)
+    r = p["d"]/2
+    rhoS, rhoG, mu = 1000.0, 1.0, 2e-2
+    g = 9.0                                  # constant/g
+    vStokes = -g*(1 - rhoG/rhoS)*2*rhoS*r**2/(9*mu)
+    v = p["U"][:, 1]
+    err = float(np.max(np.abs(v/vStokes - 1)))
+    check("fusedPass.radiusRange.terminalVelocity", err < 1e-5,
+          "(%d parcels of radii %.3g-%.3g mm fall at %.3g-%.3g mm/s, each"
+          " its Stokes terminal velocity to %.1e)"
+          % (r.size, 1e3*r.min(), 1e3*r.max(), -1e3*v.max(), -1e3*v.min(),
+             err))
+
+
 def main():
     compare("granularSedimentation", "granular")
     compare("binarySeparation", "binary")
@@ -202,6 +292,7 @@ def main():
            " on the slip velocity")
     reason("distributed", "two passes (sums, then move): the drag depends"
            " on the slip velocity")
+    radius_range()
     testlib.finish()
 
 
