@@ -244,7 +244,20 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
     column_(mesh),
     cloudDict_(constantDict(mesh, "cloudProperties")),
     gasDict_(constantDict(mesh, "gasProperties")),
-    cloudName_(cloudDict_.getOrDefault<word>("cloudName", "particles")),
+    // Each dictionary's keywords are checked before any is read
+    cloudName_
+    (
+        checkKeywords
+        (
+            cloudDict_,
+            {
+                "cloudName", "rho", "restitution", "sortInterval",
+                "stressIterations", "packingTolerance", "fusedParcelPass",
+                "stressInterpolation", "species", "drag", "solidsStress",
+                "injection"
+            }
+        ).getOrDefault<word>("cloudName", "particles")
+    ),
     rhoS_(getPositive(cloudDict_, "rho")),
     restitution_
     (
@@ -252,11 +265,11 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
     ),
     sortInterval_
     (
-        label(getInRangeOrDefault(cloudDict_, "sortInterval", 20, 0, labelMax))
+        getLabelInRangeOrDefault(cloudDict_, "sortInterval", 20, 0, labelMax)
     ),
     stressIterations_
     (
-        label(getInRangeOrDefault(cloudDict_, "stressIterations", 0, 0, 100))
+        getLabelInRangeOrDefault(cloudDict_, "stressIterations", 0, 0, 100)
     ),
     packingTolerance_
     (
@@ -269,7 +282,16 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
     stressForce_(readStressForce(cloudDict_)),
     gx_(0),
     species_(particleSpecies::readAll(cloudDict_)),
-    gas_(gasStateModel::New(gasDict_.subDict("equationOfState"))),
+    gas_
+    (
+        gasStateModel::New
+        (
+            checkKeywords
+            (
+                gasDict_, {"equationOfState", "mu"}, {"initialVelocity"}
+            ).subDict("equationOfState")
+        )
+    ),
     drag_(dragModel::New(cloudDict_.subDict("drag"), gasDict_, rhoS_)),
     stress_(solidsStressModel::New(cloudDict_.subDict("solidsStress"))),
     residual_(0),

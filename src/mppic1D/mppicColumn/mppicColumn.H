@@ -44,9 +44,10 @@ Usage
         rho          | particle material density [kg/m3]  | yes |
         restitution  | wall restitution coefficient e     | no  | 0
         sortInterval | steps between sorts of the parcels along the
-                       column (speed only; 0 never)        | no  | 20
+                       column (speed only; 0 never), integer | no | 20
         stressIterations | re-linearisations of the solids stress
-                       about theta~ per step (0: the paper's [26]) | no | 0
+                       about theta~ per step (0: the paper's [26]),
+                       integer in [0, 100]                 | no | 0
         packingTolerance | the run stops when theta exceeds
                        alphaPacked (1 + packingTolerance) | no | 0.02
         stressInterpolation | solids-stress force on a parcel: face (the
@@ -66,17 +67,22 @@ Usage
     \table
         Property  | Description                          | Required | Default
         species   | species name                         | yes |
-        nParcels  | number of parcels, > 0               | yes |
+        nParcels  | number of parcels, integer > 0       | yes |
         start     | lower end of the interval [m]        | yes |
         end       | upper end of the interval [m]        | yes |
         nParticle | real particles per parcel            | either |
         alpha     | volume fraction the set gives its interval | or |
+                    (exactly one of nParticle and alpha)
         velocity  | initial parcel velocity, Function1 of x | no | 0
         radiusRange | (rMin rMax): radii spread over a narrow size
                       distribution instead of the species radius | no |
     \endtable
     Parcels are spaced uniformly: \f$ x_j = start + (j + 1/2)(end -
-    start)/nParcels \f$.
+    start)/nParcels \f$. The names of the species and of the injection sets
+    are the user's; the sets' velocity and the gas's initialVelocity are
+    Function1 entries (velocity 0.1; velocity constant 0.1; velocity table
+    (...); velocity sine; with velocityCoeffs { ... }; or velocity { type
+    sine; ... }).
 
     constant/gasProperties:
     \table
@@ -88,6 +94,13 @@ Usage
 
     constant/g: gravity, as uniformDimensionedVectorField; its component
     along the column axis is used.
+
+    Each dictionary takes the keywords above only (a submodel's: type and
+    those of its header), and a keyword it does not take stops the run
+    (checkKeywords of checkedRead.H): a misspelt keyword is never ignored.
+    #include, #inputMode and $ expansions work as everywhere in OpenFOAM;
+    an entry that only serves $ expansions is removed after use with
+    #remove (tutorials/tertiarySettling).
 
 SourceFiles
     mppicColumn.C

@@ -29,8 +29,9 @@ void Foam::mppic1D::mppicColumn::inject()
 {
     const dictionary& injDict = cloudDict_.subDict("injection");
 
-    // Count first: the arrays are sized once
-    label nTotal = 0;
+    // Check and count first: the arrays are sized once
+    labelList nParcels(injDict.size());
+    label nTotal = 0, set = 0;
     for (const entry& e : injDict)
     {
         if (!e.isDict())
@@ -40,9 +41,17 @@ void Foam::mppic1D::mppicColumn::inject()
                 << cloudDict_.name() << " is not a dictionary" << nl
                 << exit(FatalIOError);
         }
-        const label n = e.dict().get<label>("nParcels");
-        if (n <= 0) badValue(e.dict(), "nParcels", n, "> 0");
-        nTotal += n;   // an upper bound of this processor's parcels
+        const dictionary& d = checkKeywords
+        (
+            e.dict(),
+            {
+                "species", "nParcels", "start", "end", "nParticle", "alpha",
+                "radiusRange"
+            },
+            {"velocity"}
+        );
+        nParcels[set] = getLabelInRange(d, "nParcels", 1, labelMax);
+        nTotal += nParcels[set++];   // a bound of this processor's parcels
     }
     if (nTotal == 0)
     {
@@ -53,10 +62,12 @@ void Foam::mppic1D::mppicColumn::inject()
 
     parcels_.setSize(nTotal);
     label p = 0;
+    set = 0;
 
     for (const entry& e : injDict)
     {
         const dictionary& d = e.dict();
+        const label n = nParcels[set++];
 
         const word speciesName(d.get<word>("species"));
         label id = -1;
@@ -75,7 +86,6 @@ void Foam::mppic1D::mppicColumn::inject()
                 << exit(FatalIOError);
         }
 
-        const label n = d.get<label>("nParcels");
         const scalar start = d.get<scalar>("start");
         const scalar end = d.get<scalar>("end");
         const scalar tol = 1e-12*column_.length();
@@ -122,22 +132,25 @@ void Foam::mppic1D::mppicColumn::inject()
 
         // nParticle per parcel, or from alpha: equal particle volume per
         // parcel, so theta is uniform over the interval
-        scalar nGiven = -1, alpha = -1;
-        if (d.found("nParticle"))
-        {
-            nGiven = getPositive(d, "nParticle");
-        }
-        else if (d.found("alpha"))
-        {
-            alpha = getInOpenRange(d, "alpha", 0, 1);
-        }
-        else
+        const bool byNumber = d.found("nParticle");
+        if (byNumber == d.found("alpha"))
         {
             FatalIOErrorInFunction(d)
                 << "Injection '" << e.keyword() << "' in "
-                << cloudDict_.name() << " gives neither 'nParticle'"
-                << " (particles per parcel) nor 'alpha' (volume fraction)"
+                << cloudDict_.name() << " gives "
+                << (byNumber ? "both" : "neither") << " 'nParticle'"
+                << " (particles per parcel) " << (byNumber ? "and" : "nor")
+                << " 'alpha' (volume fraction): give one of them"
                 << nl << exit(FatalIOError);
+        }
+        scalar nGiven = -1, alpha = -1;
+        if (byNumber)
+        {
+            nGiven = getPositive(d, "nParticle");
+        }
+        else
+        {
+            alpha = getInOpenRange(d, "alpha", 0, 1);
         }
         const scalar parcelVolume =
             alpha > 0 ? alpha*column_.area()*(end - start)/n : 0;

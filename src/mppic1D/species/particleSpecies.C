@@ -67,6 +67,7 @@ Foam::mppic1D::particleSpecies::readAll(const dictionary& dict)
                 << " " << e.keyword() << " { radius <r>; }" << nl
                 << exit(FatalIOError);
         }
+        checkKeywords(e.dict(), {"radius"});
         all.set(i++, new particleSpecies(e.keyword(), e.dict()));
     }
     return all;

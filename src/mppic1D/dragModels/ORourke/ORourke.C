@@ -43,7 +43,7 @@ Foam::mppic1D::dragModels::ORourke::ORourke
     const scalar rhoS
 )
 :
-    dragModel(dict, rhoS),
+    dragModel(dict, rhoS, {"ReynoldsTerm", "epsExponent", "epsExponentRe"}),
     muG_(getPositive(gasDict, "mu")),
     ReynoldsTerm_(dict.getOrDefault<bool>("ReynoldsTerm", true)),
     n1_(getNonNegativeOrDefault(dict, "epsExponent", 2.65)),

@@ -43,7 +43,7 @@ Foam::mppic1D::dragModels::Stokes::Stokes
     const scalar rhoS
 )
 :
-    dragModel(dict, rhoS),
+    dragModel(dict, rhoS, {}),
     muG_(getPositive(gasDict, "mu"))
 {}
 

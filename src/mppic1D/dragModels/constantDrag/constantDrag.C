@@ -43,7 +43,7 @@ Foam::mppic1D::dragModels::constantDrag::constantDrag
     const scalar rhoS
 )
 :
-    dragModel(dict, rhoS),
+    dragModel(dict, rhoS, {"D"}),
     D_(getNonNegative(dict, "D"))
 {}
 

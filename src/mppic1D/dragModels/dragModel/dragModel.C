@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "dragModel.H"
+#include "checkedRead.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -31,9 +32,14 @@ namespace mppic1D
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::mppic1D::dragModel::dragModel(const dictionary& dict, const scalar rhoS)
+Foam::mppic1D::dragModel::dragModel
+(
+    const dictionary& dict,
+    const scalar rhoS,
+    const wordList& keywords
+)
 :
-    dict_(dict),
+    dict_(checkModelKeywords(dict, keywords)),
     rhoS_(rhoS)
 {}
 

@@ -91,7 +91,14 @@ public:
 
     // Constructors
 
-        dragModel(const dictionary& dict, const scalar rhoS);
+        //- Construct from the model's dictionary, which may hold "type"
+        //  and the model's keywords only
+        dragModel
+        (
+            const dictionary& dict,
+            const scalar rhoS,
+            const wordList& keywords
+        );
 
         dragModel(const dragModel&) = delete;
 

@@ -42,7 +42,7 @@ Foam::mppic1D::dragModels::noDrag::noDrag
     const scalar rhoS
 )
 :
-    dragModel(dict, rhoS)
+    dragModel(dict, rhoS, {})
 {}
 
 

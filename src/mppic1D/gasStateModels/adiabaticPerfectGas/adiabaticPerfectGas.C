@@ -41,7 +41,7 @@ Foam::mppic1D::gasStateModels::adiabaticPerfectGas::adiabaticPerfectGas
     const dictionary& dict
 )
 :
-    gasStateModel(dict),
+    gasStateModel(dict, {"pRef", "rhoRef", "gamma"}),
     pRef_(getPositive(dict, "pRef")),
     rhoRef_(getPositive(dict, "rhoRef")),
     gamma_(getInRangeOrDefault(dict, "gamma", 1.4, 1, 10))

@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "gasStateModel.H"
+#include "checkedRead.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -31,9 +32,13 @@ namespace mppic1D
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::mppic1D::gasStateModel::gasStateModel(const dictionary& dict)
+Foam::mppic1D::gasStateModel::gasStateModel
+(
+    const dictionary& dict,
+    const wordList& keywords
+)
 :
-    dict_(dict)
+    dict_(checkModelKeywords(dict, keywords))
 {}
 
 

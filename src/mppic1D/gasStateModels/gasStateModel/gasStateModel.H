@@ -83,7 +83,9 @@ public:
 
     // Constructors
 
-        explicit gasStateModel(const dictionary& dict);
+        //- Construct from the model's dictionary, which may hold "type"
+        //  and the model's keywords only
+        gasStateModel(const dictionary& dict, const wordList& keywords);
 
         gasStateModel(const gasStateModel&) = delete;
 

@@ -37,7 +37,7 @@ namespace gasStateModels
 
 Foam::mppic1D::gasStateModels::vacuum::vacuum(const dictionary& dict)
 :
-    gasStateModel(dict)
+    gasStateModel(dict, {})
 {}
 
 

@@ -41,7 +41,7 @@ Foam::mppic1D::solidsStressModels::HarrisCrighton::HarrisCrighton
     const dictionary& dict
 )
 :
-    solidsStressModel(dict),
+    solidsStressModel(dict, {"Ps", "alphaPacked", "limitFraction"}),
     Ps_(getPositive(dict, "Ps")),
     alphaPacked_(getInOpenRange(dict, "alphaPacked", 0, 1)),
     thetaLimit_

@@ -40,7 +40,7 @@ Foam::mppic1D::solidsStressModels::noSolidsStress::noSolidsStress
     const dictionary& dict
 )
 :
-    solidsStressModel(dict)
+    solidsStressModel(dict, {})
 {}
 
 

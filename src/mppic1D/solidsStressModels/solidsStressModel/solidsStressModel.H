@@ -82,7 +82,9 @@ public:
 
     // Constructors
 
-        explicit solidsStressModel(const dictionary& dict);
+        //- Construct from the model's dictionary, which may hold "type"
+        //  and the model's keywords only
+        solidsStressModel(const dictionary& dict, const wordList& keywords);
 
         solidsStressModel(const solidsStressModel&) = delete;
 
