@@ -47,6 +47,7 @@ SourceFiles
 #define mppic1D_columnMesh_H
 
 #include "fvMesh.H"
+#include "parcelMotion.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

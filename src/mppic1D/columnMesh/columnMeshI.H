@@ -23,9 +23,7 @@ inline Foam::label Foam::mppic1D::columnMesh::uniformSegment
     const label N
 )
 {
-    label k = label(s) + 1;
-    k = k < N ? k : N;
-    return s < 0 ? 0 : k;
+    return parcelMotion::uniformSegment(s, N);
 }
 
 
@@ -36,8 +34,7 @@ inline Foam::scalar Foam::mppic1D::columnMesh::uniformWeight
     const label N
 )
 {
-    const scalar w = s - scalar(k - 1);
-    return k == 0 ? 1 : (k == N ? 0 : w);
+    return parcelMotion::uniformWeight(s, k, N);
 }
 
 
@@ -47,7 +44,10 @@ inline Foam::label Foam::mppic1D::columnMesh::segment(const scalar x) const
 
     if (uniform_)
     {
-        return uniformSegment((x - xc_[0])*rdx_, N);
+        return uniformSegment
+        (
+            parcelMotion::uniformCoordinate(x, xc_[0], rdx_), N
+        );
     }
 
     // Graded mesh: binary search for the first centre above x
@@ -69,7 +69,10 @@ inline Foam::scalar Foam::mppic1D::columnMesh::upperWeight
 {
     if (uniform_)
     {
-        return uniformWeight((x - xc_[0])*rdx_, k, xc_.size());
+        return uniformWeight
+        (
+            parcelMotion::uniformCoordinate(x, xc_[0], rdx_), k, xc_.size()
+        );
     }
     return wOffset_[k] + (x - wOrigin_[k])*wSlope_[k];
 }
@@ -98,14 +101,7 @@ inline Foam::label Foam::mppic1D::columnMesh::cellOf(const scalar x) const
 
 inline Foam::scalar Foam::mppic1D::columnMesh::reflected(const scalar x) const
 {
-    const scalar lo = xf_[0];
-    const scalar hi = xf_[xf_.size() - 1];
-    scalar y = x;
-    if (y < lo) y = 2*lo - y;
-    if (y > hi) y = 2*hi - y;
-    // A step longer than the column: park on the wall rather than outside
-    if (y < lo) y = lo;
-    return y;
+    return parcelMotion::reflected(x, xf_[0], xf_[xf_.size() - 1]);
 }
 
 
@@ -116,19 +112,7 @@ inline void Foam::mppic1D::columnMesh::reflect
     const scalar e
 ) const
 {
-    const scalar lo = xf_[0];
-    const scalar hi = xf_[xf_.size() - 1];
-    if (x < lo)
-    {
-        x = 2*lo - x;
-        v = -e*v;
-    }
-    if (x > hi)
-    {
-        x = 2*hi - x;
-        v = -e*v;
-    }
-    if (x < lo) x = lo;
+    parcelMotion::reflectMoved(-e, xf_[0], xf_[xf_.size() - 1], x, v);
 }
 
 

@@ -22,21 +22,15 @@ Description
     [33], then the segment and hat weight of x^{n+1} (for theta^{n+1}
     [23]) and of the next step's x~ (for its sums [40], [A1]-[A6]).
 
-    The parcels are kept sorted, so nearly every chunk's x~ lie in one
-    segment or two neighbouring ones (inputs::code, found by the last
-    step). On a uniform column such a chunk takes moveInLanes: one loop
-    in eight lanes (GCC vector types) that selects the table entries of
-    [35] by the sign of v and the segment, moves, reflects, and sums the
-    chunk per segment at x^{n+1} and at the next x~ on the guess that
-    these lie in the same segments; the caller adds the lane sums to the
-    run sums. Other chunks take move, whose loops give per-parcel segments
-    and weights for the caller to sum. The loops have no branch and no
-    call; on processors that have them they run in 512-bit vectors
-    (function clones chosen at load time). Segments and weights equal
-    columnMesh's segment and upperWeight to the last bit (the library is
-    built without floating-point contraction), and both paths' sums are
-    those of thetaRunSum and faceRunSum, so that theta summed is what a
-    restart recomputes. A graded column uses columnMesh's binary search.
+    On a uniform column the loops are those of simdKernels (one source,
+    simdKernelsTemplates.H, compiled per instruction set and chosen at
+    load): moveInLanes for a chunk whose x~ lie in one segment or two
+    neighbouring ones, in one loop of eight lanes that also forms the
+    chunk's sums per segment, and move for the others. A graded column
+    uses columnMesh's binary search. Every path's segments, weights and
+    sums are those of columnMesh, thetaRunSum and faceRunSum to the last
+    bit (parcelMotion.H; the library is built without floating-point
+    contraction), so that theta summed is what a restart recomputes.
 
 SourceFiles
     fusedParcelKernel.C
@@ -116,9 +110,18 @@ public:
         label nextCode;
     };
 
+    //- The constants of a uniform column (rdx 0: graded)
+    struct uniformColumn
+    {
+        label N;
+        scalar lo, hi, xc0, rdx;
+    };
+
     //- A chunk's sums from moveInLanes, of parcels of one volume, per
     //  segment (lower, upper) in eight lanes (lane l holds the parcels
-    //  j = l mod 8, as thetaRunSum and faceRunSum sum them)
+    //  j = l mod 8, as thetaRunSum and faceRunSum sum them). The numbers
+    //  of parcels (integers: exact in any order) are in lane 0, the other
+    //  lanes 0
     struct laneSums
     {
         //- Whether all x^{n+1}, and all next x~, lie in segments
@@ -146,22 +149,10 @@ private:
         const columnMesh& column_;
 
         //- Uniform-column constants
-        const label N_;
-        const scalar lo_, hi_, xc0_, rdx_;
+        const uniformColumn uniform_;
 
 
     // Private Member Functions
-
-        //- Chunk on a uniform column: branch-free, vectorised
-        void moveUniform
-        (
-            const label p0,
-            const label m,
-            scalar* __restrict__ x,
-            scalar* __restrict__ v,
-            const inputs& in,
-            outputs& out
-        ) const;
 
         //- Chunk on a graded column
         void moveGraded
@@ -174,15 +165,6 @@ private:
             outputs& out
         ) const;
 
-        //- nextCode of a chunk from kNext and the species
-        static label chunkCode
-        (
-            const label m,
-            const label* kNext,
-            const label* typeId,
-            const label N
-        );
-
 
 public:
 
@@ -192,6 +174,15 @@ public:
 
 
     // Member Functions
+
+        //- nextCode of a chunk from kNext and the species
+        static label chunkCode
+        (
+            const label m,
+            const label* kNext,
+            const label* typeId,
+            const label N
+        );
 
         //- Move parcels p0 .. p0 + m - 1 and locate their x^{n+1} and next
         //  x~ (outputs indexed 0 .. m - 1)
@@ -212,7 +203,7 @@ public:
         //  (in.code), no stress interpolation
         bool inLanes(const label m, const inputs& in) const
         {
-            return rdx_ > 0 && m > 0 && m % 8 == 0 && in.code >= 0
+            return uniform_.rdx > 0 && m > 0 && m % 8 == 0 && in.code >= 0
                 && !in.accLo;
         }
 

@@ -36,7 +36,7 @@ Description
 #include "fusedParcelKernel.H"
 #include "thetaRunSum.H"
 #include "faceRunSum.H"
-#include "scalarLanes.H"
+#include "simdKernels.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -119,7 +119,14 @@ void Foam::mppic1D::mppicColumn::selectParcelPass()
             Info<< ": radii vary within a species";
         }
     }
-    Info<< nl << endl;
+    Info<< nl;
+
+    // The instruction-set path of the parcel loops (chosen at load)
+    simdKernels::check();
+    const simdKernels& k = simdKernels::active();
+    Info<< "Parcel loops: " << k.name << " (registers of " << k.width
+        << (k.width > 1 ? " doubles; " : " double; ") << simdKernels::chosenBy()
+        << ")" << nl << endl;
 }
 
 
@@ -133,8 +140,6 @@ void Foam::mppic1D::mppicColumn::sortKeys(labelList& key) const
 }
 
 
-// (512-bit vectors where the processor has them, as the kernel)
-__attribute__((target_clones("avx512f", "default")))
 bool Foam::mppic1D::mppicColumn::sorted() const
 {
     // Without a key list: the check costs no memory, a sort 4 bytes a
@@ -154,29 +159,12 @@ bool Foam::mppic1D::mppicColumn::sorted() const
         return descents <= n/(100*chunkSize);
     }
 
-    // Uniform column: sortKey chunk by chunk in loops without branches
-    // (vectorised)
-    const scalar* __restrict__ x = parcels_.x().cdata();
-    const label* __restrict__ id = parcels_.typeId().cdata();
-    const label N = column_.nCells(), nS = species_.size();
-    const scalar xc0 = column_.xc()[0], rdx = column_.rdx();
-    label key[chunkSize + 1];
-    key[0] = 0;
-    for (label p0 = 0; p0 < n; p0 += chunkSize)
-    {
-        const label m = min(label(chunkSize), n - p0);
-        for (label j = 0; j < m; ++j)
-        {
-            key[j + 1] =
-                columnMesh::uniformSegment((x[p0 + j] - xc0)*rdx, N)*nS
-              + (nS > 1 ? id[p0 + j] : 0);
-        }
-        for (label j = 0; j < m; ++j)
-        {
-            descents += key[j + 1] < key[j];
-        }
-        key[0] = key[m];
-    }
+    // Uniform column: in loops without branches (simdKernels)
+    descents = simdKernels::active().descents
+    (
+        n, parcels_.x().cdata(), parcels_.typeId().cdata(),
+        column_.nCells(), species_.size(), column_.xc()[0], column_.rdx()
+    );
     return descents <= n/(100*chunkSize);
 }
 

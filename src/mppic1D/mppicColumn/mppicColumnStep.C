@@ -24,6 +24,7 @@ Description
 
 #include "mppicColumn.H"
 #include "thetaRunSum.H"
+#include "simdKernels.H"
 #include "logLine.H"
 #include <chrono>
 
@@ -102,7 +103,8 @@ void Foam::mppic1D::mppicColumn::provisionalChunk
     for (label j = 0; j < m; ++j)
     {
         // Provisional position [24], reflected like a real one
-        const scalar xt = column_.reflected(x[j] + v[j]*dt);
+        const scalar xt =
+            column_.reflected(parcelMotion::advanced(x[j], v[j], dt));
         k[j] = column_.segment(xt);
         w[j] = column_.upperWeight(k[j], xt);
 
@@ -612,7 +614,7 @@ void Foam::mppic1D::mppicColumn::moveParcels(const scalar dt)
             }
 
             // [19] from x^n, reflected at the walls
-            scalar xn = x[p] + vn*dt;
+            scalar xn = parcelMotion::advanced(x[p], vn, dt);
             column_.reflect(xn, vn, e);
             x[p] = xn;
             v[p] = vn;
@@ -713,6 +715,9 @@ void Foam::mppic1D::mppicColumn::reportTiming() const
         << nl
         << "    fastest step " << 1e9*fastestStep_
         << " ns per parcel-step (this processor)" << nl
+        << "    parcel loops " << simdKernels::active().name
+        << " (registers of " << simdKernels::active().width
+        << (simdKernels::active().width > 1 ? " doubles)" : " double)") << nl
         << "    grid solve " << 1e6*timeGrid_/steps_ << " us per step, "
         << 1e9*timeGrid_/(steps_*column_.nCells()) << " ns per cell"
         << nl;

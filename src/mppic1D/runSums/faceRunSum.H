@@ -89,7 +89,7 @@ public:
         );
 
         //- Add n parcels of one key k nS + s and one volume vol, given in
-        //  eight lanes (scalarLanes.H) the number with v > 0, the sum of v
+        //  eight lanes (simdLanes.H) the number with v > 0, the sum of v
         //  over those and over the others
         inline void addLanes
         (

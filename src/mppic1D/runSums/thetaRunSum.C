@@ -16,8 +16,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "thetaRunSum.H"
-#include "scalarLanes.H"
-#include <cstring>
+#include "simdKernels.H"
+#include "simdLanes.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -32,7 +32,6 @@ Foam::mppic1D::thetaRunSum::thetaRunSum(scalarField& pad)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-__attribute__((target_clones("avx512f", "default")))
 void Foam::mppic1D::thetaRunSum::add
 (
     const label m,
@@ -51,33 +50,10 @@ void Foam::mppic1D::thetaRunSum::add
 
     // One or two neighbouring segments, one volume (one species and
     // nParticle): per segment the sum of the weights, in eight lanes
-    // (scalarLanes.H)
     if (kMax - kMin <= 1 && sameVolume(m, vol))
     {
-        const scalarLanes zero = {0, 0, 0, 0, 0, 0, 0, 0};
-        const scalarLanes one = zero + 1, k0 = zero + scalar(kMin);
-        scalarLanes wLo = zero, wHi = zero, nHi = zero;
-        label j = 0;
-        for (; j + 8 <= m; j += 8)
-        {
-            scalarLanes wl;
-            std::memcpy(&wl, w + j, sizeof(scalarLanes));
-            const auto upper = segmentLanes(k + j) > k0;
-            wLo += upper ? zero : wl;
-            wHi += upper ? wl : zero;
-            nHi += upper ? one : zero;
-        }
-        for (label l = 0; j + l < m; ++l)
-        {
-            const bool upper = k[j + l] > kMin;
-            wLo[l] += upper ? 0 : w[j + l];
-            wHi[l] += upper ? w[j + l] : 0;
-            nHi[l] += upper ? 1 : 0;
-        }
         scalar lanes[3][8];
-        std::memcpy(lanes, &wLo, sizeof(lanes[0]));
-        std::memcpy(lanes[1], &wHi, sizeof(lanes[1]));
-        std::memcpy(lanes[2], &nHi, sizeof(lanes[2]));
+        simdKernels::active().thetaSegments(m, k, w, kMin, lanes);
         const scalar n = laneTotal(lanes[2]);
         addLanes(kMin, m - n, vol[0], lanes[0]);
         if (kMax > kMin)
@@ -99,27 +75,11 @@ void Foam::mppic1D::thetaRunSum::add
     }
 
     // One segment, volumes that differ: lanes of the volume sums
-    const label k0 = kMin;
-    scalarLanes lo = {0, 0, 0, 0, 0, 0, 0, 0};
-    scalarLanes hi = lo;
-    label j = 0;
-    for (; j + 8 <= m; j += 8)
-    {
-        scalarLanes wl, vl;
-        std::memcpy(&wl, w + j, sizeof(scalarLanes));
-        std::memcpy(&vl, vol + j, sizeof(scalarLanes));
-        lo += (1 - wl)*vl;
-        hi += wl*vl;
-    }
-    for (label l = 0; j + l < m; ++l)
-    {
-        lo[l] += (1 - w[j + l])*vol[j + l];
-        hi[l] += w[j + l]*vol[j + l];
-    }
-
-    if (k0 != k_) start(k0);
-    lo_ += laneTotal(&lo[0]);
-    hi_ += laneTotal(&hi[0]);
+    scalar lanes[2][8];
+    simdKernels::active().thetaVolumes(m, w, vol, lanes);
+    if (kMin != k_) start(kMin);
+    lo_ += laneTotal(lanes[0]);
+    hi_ += laneTotal(lanes[1]);
 }
 
 

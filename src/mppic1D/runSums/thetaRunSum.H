@@ -88,7 +88,7 @@ public:
         );
 
         //- Add n parcels of one segment k and one volume vol, given the
-        //  sum of their weights w in eight lanes (scalarLanes.H)
+        //  sum of their weights w in eight lanes (simdLanes.H)
         inline void addLanes
         (
             const label k,

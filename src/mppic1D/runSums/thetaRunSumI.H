@@ -15,7 +15,7 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "scalarLanes.H"
+#include "simdLanes.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 

@@ -1,0 +1,170 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | mppicDenseFoam: 1D MP-PIC for dense
+     \\/     M anipulation  | particulate flows (Andrews & O'Rourke 1996)
+-------------------------------------------------------------------------------
+License
+    This file is part of mppicDenseFoam, built on OpenFOAM.
+
+    mppicDenseFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::mppic1D::simdKernels
+
+Description
+    The parcel loops of the library (the fused kernel on a uniform column,
+    the lane sums of thetaRunSum and faceRunSum, the sort check), one
+    source (simdKernelsTemplates.H over simdLanes.H) compiled once per
+    instruction set, and the table of the one taken: chosen once, when
+    the library loads, as the widest the processor runs:
+
+        avx512  8 lanes a register  (x86-64 with AVX-512F)
+        avx2    4                   (x86-64 with AVX2)
+        sse2    2                   (any x86-64; neon on aarch64)
+        scalar  1                   (any processor)
+
+    The environment variable MPPIC_SIMD (avx512, avx2, sse2, neon or
+    scalar), read at load, forces one; a name that is not one of these,
+    or a path this processor cannot run, stops the run when the model
+    starts (check). Every path gives the same bits: lane l holds parcel
+    j = l mod 8 of a chunk whatever the register width.
+
+SourceFiles
+    simdKernels.C
+    simdKernelsScalar.C
+    simdKernelsVector2.C
+    simdKernelsAvx2.C
+    simdKernelsAvx512.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef mppic1D_simdKernels_H
+#define mppic1D_simdKernels_H
+
+#include "fusedParcelKernel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace mppic1D
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class simdKernels Declaration
+\*---------------------------------------------------------------------------*/
+
+struct simdKernels
+{
+    typedef fusedParcelKernel::uniformColumn column;
+    typedef fusedParcelKernel::inputs inputs;
+    typedef fusedParcelKernel::outputs outputs;
+    typedef fusedParcelKernel::laneSums laneSums;
+
+    //- Name of the path (MPPIC_SIMD) and scalars a register
+    const char* name;
+    label width;
+
+    //- fusedParcelKernel::move on a uniform column (chunk x + p0 ..)
+    void (*moveUniform)
+    (
+        const column&, const label p0, const label m, scalar* x,
+        scalar* v, const inputs&, outputs&
+    );
+
+    //- fusedParcelKernel::moveInLanes
+    void (*moveInLanes)
+    (
+        const column&, const label p0, const label m, scalar* x,
+        scalar* v, const inputs&, outputs&, laneSums&
+    );
+
+    //- thetaRunSum::add of m parcels in segments kMin, kMin + 1: lanes of
+    //  the lower weights, the upper weights and the number in the upper
+    //  segment
+    void (*thetaSegments)
+    (
+        const label m, const label* k, const scalar* w, const label kMin,
+        scalar lanes[3][8]
+    );
+
+    //- thetaRunSum::add of m parcels in one segment: lanes of the lower
+    //  and upper weights times the volumes
+    void (*thetaVolumes)
+    (
+        const label m, const scalar* w, const scalar* vol,
+        scalar lanes[2][8]
+    );
+
+    //- faceRunSum::add of m parcels of one volume in segments kMin,
+    //  kMin + 1: per segment lanes of the number with v > 0, the sum of v
+    //  over those and over the others, and the number in the upper one
+    void (*faceSegments)
+    (
+        const label m, const label* k, const scalar* v, const label kMin,
+        scalar lanes[2][4][8]
+    );
+
+    //- faceRunSum::add of m parcels in one segment: lanes of the volume
+    //  with v > 0, with v <= 0, and volume times v for either
+    void (*faceVolumes)
+    (
+        const label m, const scalar* vol, const scalar* v,
+        scalar lanes[4][8]
+    );
+
+    //- mppicColumn::sorted on a uniform column: the number of parcels
+    //  whose sort key (segment nS + species) is below the last one's
+    label (*descents)
+    (
+        const label n, const scalar* x, const label* typeId, const label N,
+        const label nS, const scalar xc0, const scalar rdx
+    );
+
+
+    // Static Member Functions
+
+        //- The path taken (chosen at load)
+        static const simdKernels& active();
+
+        //- Every path compiled into the library, widest first, and
+        //  whether this processor runs it
+        static label nCompiled();
+        static const simdKernels& compiled(const label i);
+        static bool runs(const simdKernels& k);
+
+        //- How the path was chosen ("MPPIC_SIMD", or the widest this
+        //  processor runs)
+        static const char* chosenBy();
+
+        //- Stop (FatalError) when MPPIC_SIMD names no path, or one this
+        //  processor cannot run
+        static void check();
+};
+
+
+//- The paths, defined in their translation units (compiled only on the
+//  processors that have them)
+extern const simdKernels simdKernelsScalar;
+extern const simdKernels simdKernelsVector2;
+#if defined(__x86_64__)
+extern const simdKernels simdKernelsAvx2;
+extern const simdKernels simdKernelsAvx512;
+#endif
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace mppic1D
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

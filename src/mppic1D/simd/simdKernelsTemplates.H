@@ -1,0 +1,719 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | mppicDenseFoam: 1D MP-PIC for dense
+     \\/     M anipulation  | particulate flows (Andrews & O'Rourke 1996)
+-------------------------------------------------------------------------------
+License
+    This file is part of mppicDenseFoam, built on OpenFOAM.
+
+    mppicDenseFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+Description
+    The one source of the parcel loops of simdKernels, over eight lanes of
+    simdLanes.H in registers of mppic1D_simdWidth scalars. Included by one
+    translation unit per instruction set (simdKernels*.C) after that
+    unit's target pragma, which defines mppic1D_simdWidth and
+    mppic1D_simdTable (the name of its table) and includes
+    simdKernels.H, simdLanes.H and parcelMotion.H first. Everything here
+    has internal linkage, so no function compiled for one instruction set
+    can stand in for another's.
+
+    The fused kernel (fusedParcelKernel.H): the parcels are kept sorted,
+    so nearly every chunk's x~ lie in one segment or two neighbouring ones
+    (inputs::code, found by the last step). Such a chunk takes
+    moveInLanes: one loop over the chunk eight parcels at a time that
+    selects the table entries of [35] by the sign of v and the segment,
+    moves, reflects, and sums the chunk per segment at x^{n+1} and at the
+    next x~ on the guess that these lie in the same segments. Other chunks
+    take moveUniform, whose loops (vectorised by the compiler, one parcel
+    an element) give per-parcel segments and weights for the caller to
+    sum. Every operation is one of parcelMotion.H, and the sums are those
+    of thetaRunSum and faceRunSum lane by lane, so that theta summed is
+    what a restart recomputes.
+
+\*---------------------------------------------------------------------------*/
+
+namespace
+{
+
+using namespace Foam;
+using namespace Foam::mppic1D;
+using namespace Foam::mppic1D::parcelMotion;
+using Foam::mppic1D::simd::select;
+
+const int W = mppic1D_simdWidth;
+typedef simd::lanes<W> L;
+
+mppic1D_lane L bc(const scalar x)
+{
+    return simd::broadcast<W>(x);
+}
+
+
+// Segment and weight of x (x^{n+1}, or the next x~ with Next) of moved
+// parcels, from the stored x and v
+template<bool Next>
+mppic1D_lane void locateUniform
+(
+    const label m,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const simdKernels::column& col,
+    const scalar dt,
+    label* __restrict__ k,
+    scalar* __restrict__ w
+)
+{
+    const label N = col.N;
+    const scalar lo = col.lo, hi = col.hi, xc0 = col.xc0, rdx = col.rdx;
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        const scalar y = Next ? reflected(advanced(x[j], v[j], dt), lo, hi) : x[j];
+        const scalar s = uniformCoordinate(y, xc0, rdx);
+        k[j] = uniformSegment(s, N);
+        w[j] = uniformWeight(s, k[j], N);
+    }
+}
+
+
+// The largest |v| of m parcels into the eight lanes vMax
+mppic1D_lane void largestSpeed
+(
+    const label m,
+    const scalar* __restrict__ v,
+    scalar* __restrict__ vMax
+)
+{
+    L vm = simd::load<W>(vMax);
+    label j8 = 0;
+    for (; j8 + 8 <= m; j8 += 8)
+    {
+        vm = simd::maxLanes(vm, simd::magLanes(simd::load<W>(v + j8)));
+    }
+    simd::store(vMax, vm);
+    for (; j8 < m; ++j8)
+    {
+        const scalar av = v[j8] < 0 ? -v[j8] : v[j8];
+        vMax[0] = av > vMax[0] ? av : vMax[0];
+    }
+}
+
+
+// The loop of moveUniform, for one species or several (without the
+// branch on the species inside the loop, which would stop vectorisation)
+template<bool MultiSpecies, bool Interpolate>
+mppic1D_lane void moveUniformLoop
+(
+    const label m,
+    scalar* __restrict__ x,
+    scalar* __restrict__ v,
+    const label* __restrict__ id,
+    const simdKernels::column& col,
+    const simdKernels::inputs& in,
+    const label key,
+    simdKernels::outputs& out
+)
+{
+    const label N = col.N;
+    const scalar lo = col.lo, hi = col.hi, xc0 = col.xc0, rdx = col.rdx;
+    const scalar dt = in.dt, me = -in.e;
+    const scalar* __restrict__ B = in.B;
+    const scalar* __restrict__ A = in.A;
+    const scalar* __restrict__ accLo = in.accLo;
+    const scalar* __restrict__ accHi = in.accHi;
+
+    // Short loops rather than one long one: each iteration's chain
+    // of dependent operations is short, so the processor overlaps many
+    // (one long loop measured 1.5x slower). The tables are read only and
+    // the arrays distinct.
+    label c[fusedParcelKernel::maxChunk];
+    scalar ex[fusedParcelKernel::maxChunk];
+    c[0] = 0;
+
+    // [35] with the D of x~ [24] and its upwind cell [33]. Where the last
+    // step found the chunk's x~ in one segment (and species), only the
+    // sign of v selects; otherwise the segments are found and, unless they
+    // coincide, the table entries gathered
+    label differ = 1;
+    label c0 = 2*key;
+    if (key < 0 || Interpolate)
+    {
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
+        {
+            const label s = MultiSpecies ? id[j] : 0;
+            const scalar st =
+                uniformCoordinate
+                (
+                    reflected(advanced(x[j], v[j], dt), lo, hi), xc0, rdx
+                );
+            const label k = uniformSegment(st, N);
+            c[j] = 2*(s*(N + 1) + k) + (v[j] > 0 ? 1 : 0);
+            if (Interpolate)
+            {
+                const scalar w = uniformWeight(st, k, N);
+                ex[j] = w < 0.5 ? (0.5 - w)*accLo[k] : (w - 0.5)*accHi[k];
+            }
+        }
+        differ = 0;
+        for (label j = 0; j < m; ++j)
+        {
+            differ |= (c[j] >> 1) ^ (c[0] >> 1);
+        }
+        c0 = 2*(c[0] >> 1);
+    }
+    else
+    {
+        differ = 0;
+    }
+
+    // [19], reflected
+    const scalar Bd = B[c0], Bu = B[c0 + 1], Ad = A[c0], Au = A[c0 + 1];
+    if (differ)
+    {
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
+        {
+            const scalar vs = Interpolate ? v[j] + dt*ex[j] : v[j];
+            scalar vp = velocity(B[c[j]], A[c[j]], vs);
+            scalar xp = advanced(x[j], vp, dt);
+            reflectMoved(me, lo, hi, xp, vp);
+            x[j] = xp;
+            v[j] = vp;
+        }
+    }
+    else
+    {
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
+        {
+            const scalar vs = Interpolate ? v[j] + dt*ex[j] : v[j];
+            const bool up = v[j] > 0;
+            scalar vp = velocity(up ? Bu : Bd, up ? Au : Ad, vs);
+            scalar xp = advanced(x[j], vp, dt);
+            reflectMoved(me, lo, hi, xp, vp);
+            x[j] = xp;
+            v[j] = vp;
+        }
+    }
+
+    // Segment and weight of x^{n+1}, the largest speed, the next x~
+    locateUniform<false>(m, x, v, col, dt, out.kNew, out.wNew);
+    largestSpeed(m, v, out.vMax);
+    locateUniform<true>(m, x, v, col, dt, out.kNext, out.wNext);
+}
+
+
+void moveUniform
+(
+    const simdKernels::column& col,
+    const label p0,
+    const label m,
+    scalar* __restrict__ x,
+    scalar* __restrict__ v,
+    const simdKernels::inputs& in,
+    simdKernels::outputs& out
+)
+{
+    const label key = in.code >= 0 && !(in.code & 1) ? in.code >> 1 : -1;
+    #define callMoveUniformLoop(Multi, Interp)                               \
+        moveUniformLoop<Multi, Interp>                                       \
+        (                                                                    \
+            m, x + p0, v + p0, Multi ? in.typeId + p0 : nullptr, col, in,    \
+            key, out                                                         \
+        )
+
+    if (in.typeId && in.accLo) callMoveUniformLoop(true, true);
+    else if (in.typeId) callMoveUniformLoop(true, false);
+    else if (in.accLo) callMoveUniformLoop(false, true);
+    else callMoveUniformLoop(false, false);
+
+    #undef callMoveUniformLoop
+}
+
+
+// A chunk whose x~ lie in segment k0 (Span: in k0 and k0 + 1) in one
+// loop of lanes: [35] with the table entries selected by the sign of v
+// (and the segment of x~), [19] reflected, and per segment the lane sums
+// at x^{n+1} and at the next x~, on the guess that these lie in the same
+// segments. Segment k0 + 1 holds s >= k0 and its weight is s - k0, that
+// of segment k0 is s - (k0 - 1) (uniformSegment and uniformWeight); the
+// guess held where every s lies in [sLo, sHi) (outside[0] false for
+// x^{n+1}, outside[1] for the next x~). Without Walls (a chunk of segments away
+// from the walls, and for two segments no parcel faster than a quarter
+// cell a step, so that no x~ in them was reflected) nothing is
+// reflected: where x^{n+1} lies in the segments, nothing had to be, and
+// the next x~ lies in them only if it needed no reflection either;
+// otherwise the caller reflects the chunk and sums it again.
+//
+// The weights and velocities are summed lane by lane (lane l: parcels
+// j = l mod 8). What is exact in any order is kept in one register: the
+// largest speed, the range of s, and the numbers of parcels (integers),
+// which go to lane 0 of their sums, the other lanes 0, so that every path
+// stores the same lanes
+template<bool Span, bool Walls>
+mppic1D_lane void moveInLanesLoop
+(
+    const label m,
+    scalar* __restrict__ x,
+    scalar* __restrict__ v,
+    const simdKernels::column& col,
+    const scalar dt,
+    const scalar e,
+    const scalar* __restrict__ B,
+    const scalar* __restrict__ A,
+    const label k0,
+    const scalar sLo,
+    const scalar sHi,
+    scalar* __restrict__ vMax,
+    bool outside[2],
+    simdKernels::laneSums& sums
+)
+{
+    typedef simd::lanesOf<W, 1> R;
+    const L zero = bc(0);
+    const L lo = bc(col.lo), hi = bc(col.hi);
+    const L xc0 = bc(col.xc0), rdx = bc(col.rdx), dtL = bc(dt);
+    const L me = bc(-e);
+    const L Bd = bc(B[0]), Bu = bc(B[1]), Ad = bc(A[0]), Au = bc(A[1]);
+    const L Bd1 = bc(B[Span ? 2 : 0]), Bu1 = bc(B[Span ? 3 : 1]);
+    const L Ad1 = bc(A[Span ? 2 : 0]), Au1 = bc(A[Span ? 3 : 1]);
+    const L one = bc(1), km1 = bc(scalar(k0 - 1)), kk0 = bc(scalar(k0));
+
+    R vm = simd::foldMax(simd::load<W>(vMax));
+    // Per segment (lower, upper): weights at x^{n+1}, at the next x~, and
+    // at the next x~ the sums of v for v > 0 and v <= 0; the numbers of
+    // parcels with v > 0 at the next x~ and in the upper segment
+    L wNew[2] = {zero, zero}, wNext[2] = {zero, zero};
+    L vUp[2] = {zero, zero}, vDn[2] = {zero, zero};
+    const R zeroR = simd::broadcastOf<W, 1>::value(0);
+    R nUp[2] = {zeroR, zeroR}, nHi[2] = {zeroR, zeroR};
+    R sMin = simd::broadcastOf<W, 1>::value(GREAT);
+    R sMax = simd::broadcastOf<W, 1>::value(-GREAT);
+    R s2Min = sMin, s2Max = sMax;
+
+    for (label j = 0; j < m; j += 8)
+    {
+        const L xv = simd::load<W>(x + j), vv = simd::load<W>(v + j);
+
+        // [35], [19] and the reflection
+        const auto up = vv > zero;
+        L b = select(up, Bu, Bd), a = select(up, Au, Ad);
+        if (Span)
+        {
+            // Segment of x~
+            const L y =
+                Walls
+              ? reflected(advanced(xv, vv, dtL), lo, hi)
+              : advanced(xv, vv, dtL);
+            const auto upper =
+                aboveSegment(uniformCoordinate(y, xc0, rdx), kk0);
+            b = select(upper, select(up, Bu1, Bd1), b);
+            a = select(upper, select(up, Au1, Ad1), a);
+        }
+        L vp = velocity(b, a, vv);
+        L xp = advanced(xv, vp, dtL);
+        if (Walls)
+        {
+            reflectMoved(me, lo, hi, xp, vp);
+        }
+        simd::store(x + j, xp);
+        simd::store(v + j, vp);
+        vm = simd::maxLanes(vm, simd::foldMax(simd::magLanes(vp)));
+
+        // Weight at x^{n+1}
+        const L s = uniformCoordinate(xp, xc0, rdx);
+        sMin = simd::minLanes(sMin, simd::foldMin(s));
+        sMax = simd::maxLanes(sMax, simd::foldMax(s));
+        if (Span)
+        {
+            // Masks select the additions (one masked add each): the same
+            // bits as adding 0, as the sums start at +0 and never are -0
+            const auto upper = aboveSegment(s, kk0), lower = s < kk0;
+            wNew[0] = select(lower, wNew[0] + interiorWeight(s, km1), wNew[0]);
+            wNew[1] = select(upper, wNew[1] + interiorWeight(s, kk0), wNew[1]);
+            nHi[0] = nHi[0] + simd::foldCount(select(upper, one, zero));
+        }
+        else
+        {
+            wNew[0] = wNew[0] + interiorWeight(s, km1);
+        }
+
+        // Weight, sign and velocity at the next x~ (reflected)
+        L y = advanced(xp, vp, dtL);
+        if (Walls)
+        {
+            y = reflected(y, lo, hi);
+        }
+        const L s2 = uniformCoordinate(y, xc0, rdx);
+        s2Min = simd::minLanes(s2Min, simd::foldMin(s2));
+        s2Max = simd::maxLanes(s2Max, simd::foldMax(s2));
+        const auto up2 = vp > zero;
+        if (Span)
+        {
+            const auto upper = aboveSegment(s2, kk0), lower = s2 < kk0;
+            const L vu = select(up2, vp, zero);
+            const L vd = select(up2, zero, vp);
+            wNext[0] =
+                select(lower, wNext[0] + interiorWeight(s2, km1), wNext[0]);
+            wNext[1] =
+                select(upper, wNext[1] + interiorWeight(s2, kk0), wNext[1]);
+            const L n = select(up2, one, zero);
+            nHi[1] = nHi[1] + simd::foldCount(select(upper, one, zero));
+            nUp[0] = nUp[0] + simd::foldCount(select(lower, n, zero));
+            nUp[1] = nUp[1] + simd::foldCount(select(upper, n, zero));
+            vUp[0] = select(lower, vUp[0] + vu, vUp[0]);
+            vDn[0] = select(lower, vDn[0] + vd, vDn[0]);
+            vUp[1] = select(upper, vUp[1] + vu, vUp[1]);
+            vDn[1] = select(upper, vDn[1] + vd, vDn[1]);
+        }
+        else
+        {
+            wNext[0] = wNext[0] + interiorWeight(s2, km1);
+            nUp[0] = nUp[0] + simd::foldCount(select(up2, one, zero));
+            vUp[0] = select(up2, vUp[0] + vp, vUp[0]);
+            vDn[0] = select(up2, vDn[0], vDn[0] + vp);
+        }
+    }
+
+    simd::store(vMax, vm);
+    outside[0] = !(simd::registerMin<W>(sMin) >= sLo && simd::registerMax<W>(sMax) < sHi);
+    outside[1] = !(simd::registerMin<W>(s2Min) >= sLo && simd::registerMax<W>(s2Max) < sHi);
+    for (int r = 0; r < 2; ++r)
+    {
+        simd::store(sums.wNew[r], wNew[r]);
+        simd::store(sums.wNext[r], wNext[r]);
+        simd::store(sums.vUp[r], vUp[r]);
+        simd::store(sums.vDn[r], vDn[r]);
+        for (int l = 1; l < 8; ++l)
+        {
+            sums.nUp[r][l] = 0;
+        }
+        sums.nUp[r][0] = simd::registerTotal<W>(nUp[r]);
+    }
+    for (int l = 1; l < 8; ++l)
+    {
+        sums.nHiNew[l] = sums.nHiNext[l] = 0;
+    }
+    sums.nHiNew[0] = simd::registerTotal<W>(nHi[0]);
+    sums.nHiNext[0] = simd::registerTotal<W>(nHi[1]);
+}
+
+
+void moveInLanes
+(
+    const simdKernels::column& col,
+    const label p0,
+    const label m,
+    scalar* __restrict__ x,
+    scalar* __restrict__ v,
+    const simdKernels::inputs& in,
+    simdKernels::outputs& out,
+    simdKernels::laneSums& sums
+)
+{
+    const label N = col.N;
+    const label key = in.code >> 1, span = in.code & 1;
+    const label k0 = key % (N + 1);
+    const label c0 = 2*key;
+    bool outside[2];
+    scalar vMax0[8];
+    std::memcpy(vMax0, out.vMax, sizeof(vMax0));
+    // Segments next to a wall, or x~ that may have been reflected (a
+    // parcel that moved more than a quarter cell in the last step)
+    const bool walls =
+        k0 == 0 || k0 + span >= N
+     || (span && in.speedBound*in.dt >= 0.25/col.rdx);
+
+    // Segments k0 .. k0 + span hold s in [k0 - 1, k0 + span), where
+    // segment 0 holds all s < 0 and segment N all s >= N - 1
+    // (uniformSegment); in those two the weight is the constant 1 or 0
+    const label kHi = k0 + span;
+    const scalar sLo = k0 == 0 ? -GREAT : scalar(k0 - 1);
+    const scalar sHi = kHi == N ? GREAT : scalar(kHi);
+
+    #define callMoveInLanesLoop(Span, Walls)                                 \
+        moveInLanesLoop<Span, Walls>                                         \
+        (                                                                    \
+            m, x + p0, v + p0, col, in.dt, in.e, in.B + c0, in.A + c0, k0,   \
+            sLo, sHi, out.vMax, outside, sums                                \
+        )
+
+    if (span && walls) callMoveInLanesLoop(true, true);
+    else if (span) callMoveInLanesLoop(true, false);
+    else if (walls) callMoveInLanesLoop(false, true);
+    else callMoveInLanesLoop(false, false);
+
+    #undef callMoveInLanesLoop
+
+    // Away from the walls, x^{n+1} outside the segment may have needed a
+    // reflection: reflect now, and the sums follow per parcel. (In the
+    // segment it lies at least half a cell from a wall.)
+    sums.newFits = !outside[0];
+    const bool reflect = !walls && !sums.newFits;
+    if (reflect)
+    {
+        std::memcpy(out.vMax, vMax0, sizeof(vMax0));
+        for (label j = 0; j < m; ++j)
+        {
+            scalar& vp = v[p0 + j];
+            reflectMoved(-in.e, col.lo, col.hi, x[p0 + j], vp);
+            const scalar av = vp < 0 ? -vp : vp;
+            out.vMax[0] = av > out.vMax[0] ? av : out.vMax[0];
+        }
+    }
+
+    // The constant weights of the wall segments
+    auto weights = [&](const scalar nHi[8], scalar w[2][8])
+    {
+        for (label l = 0; l < 8; ++l)
+        {
+            w[0][l] = k0 == 0 ? m/8 - nHi[l] : (k0 == N ? 0 : w[0][l]);
+            w[1][l] = kHi == N ? 0 : w[1][l];
+        }
+    };
+    if (k0 == 0 || kHi == N)
+    {
+        weights(sums.nHiNew, sums.wNew);
+        weights(sums.nHiNext, sums.wNext);
+    }
+
+    sums.k = k0;
+    sums.span = span;
+    sums.nextFits = !reflect && !outside[1];
+    sums.nHiNewTotal = laneTotal(sums.nHiNew);
+    sums.nHiNextTotal = laneTotal(sums.nHiNext);
+
+    if (!sums.newFits)
+    {
+        locateUniform<false>
+        (
+            m, x + p0, v + p0, col, in.dt, out.kNew, out.wNew
+        );
+    }
+    if (sums.nextFits)
+    {
+        // Two segments narrow to one when either is left empty
+        const scalar nHi = sums.nHiNextTotal;
+        out.nextCode =
+            !span ? in.code
+          : nHi == 0 ? 2*key
+          : nHi == m ? 2*(key + 1)
+          : in.code;
+    }
+    else
+    {
+        locateUniform<true>
+        (
+            m, x + p0, v + p0, col, in.dt, out.kNext, out.wNext
+        );
+        out.nextCode = fusedParcelKernel::chunkCode(m, out.kNext, nullptr, N);
+        if (out.nextCode >= 0)
+        {
+            out.nextCode += 2*(key - k0);
+        }
+    }
+}
+
+
+// thetaRunSum: lanes of a chunk in segments kMin, kMin + 1 (one volume)
+void thetaSegments
+(
+    const label m,
+    const label* __restrict__ k,
+    const scalar* __restrict__ w,
+    const label kMin,
+    scalar lanes[3][8]
+)
+{
+    const L zero = bc(0), one = bc(1), k0 = bc(scalar(kMin));
+    L wLo = zero, wHi = zero, nHi = zero;
+    label j = 0;
+    for (; j + 8 <= m; j += 8)
+    {
+        const L wl = simd::load<W>(w + j);
+        const auto upper = simd::segmentLanes<W>(k + j) > k0;
+        wLo = wLo + select(upper, zero, wl);
+        wHi = wHi + select(upper, wl, zero);
+        nHi = nHi + select(upper, one, zero);
+    }
+    simd::store(lanes[0], wLo);
+    simd::store(lanes[1], wHi);
+    simd::store(lanes[2], nHi);
+    for (label l = 0; j + l < m; ++l)
+    {
+        const bool upper = k[j + l] > kMin;
+        lanes[0][l] += upper ? 0 : w[j + l];
+        lanes[1][l] += upper ? w[j + l] : 0;
+        lanes[2][l] += upper ? 1 : 0;
+    }
+}
+
+
+// thetaRunSum: lanes of a chunk in one segment (volumes that differ)
+void thetaVolumes
+(
+    const label m,
+    const scalar* __restrict__ w,
+    const scalar* __restrict__ vol,
+    scalar lanes[2][8]
+)
+{
+    const L one = bc(1);
+    L lo = bc(0), hi = lo;
+    label j = 0;
+    for (; j + 8 <= m; j += 8)
+    {
+        const L wl = simd::load<W>(w + j), vl = simd::load<W>(vol + j);
+        lo = lo + (one - wl)*vl;
+        hi = hi + wl*vl;
+    }
+    simd::store(lanes[0], lo);
+    simd::store(lanes[1], hi);
+    for (label l = 0; j + l < m; ++l)
+    {
+        lanes[0][l] += (1 - w[j + l])*vol[j + l];
+        lanes[1][l] += w[j + l]*vol[j + l];
+    }
+}
+
+
+// faceRunSum: lanes of a chunk of one volume in segments kMin, kMin + 1
+void faceSegments
+(
+    const label m,
+    const label* __restrict__ k,
+    const scalar* __restrict__ v,
+    const label kMin,
+    scalar lanes[2][4][8]
+)
+{
+    const L zero = bc(0), one = bc(1), k0 = bc(scalar(kMin));
+    L a[2][4] = {{zero, zero, zero, zero}, {zero, zero, zero, zero}};
+    label j = 0;
+    for (; j + 8 <= m; j += 8)
+    {
+        const L ul = simd::load<W>(v + j);
+        const auto upper = simd::segmentLanes<W>(k + j) > k0;
+        const auto up = ul > zero;
+        const L n = select(up, one, zero);
+        const L vu = select(up, ul, zero);
+        const L vd = select(up, zero, ul);
+        a[0][0] = a[0][0] + select(upper, zero, n);
+        a[0][1] = a[0][1] + select(upper, zero, vu);
+        a[0][2] = a[0][2] + select(upper, zero, vd);
+        a[1][0] = a[1][0] + select(upper, n, zero);
+        a[1][1] = a[1][1] + select(upper, vu, zero);
+        a[1][2] = a[1][2] + select(upper, vd, zero);
+        a[1][3] = a[1][3] + select(upper, one, zero);
+    }
+    for (int r = 0; r < 2; ++r)
+    {
+        for (int i = 0; i < 4; ++i)
+        {
+            simd::store(lanes[r][i], a[r][i]);
+        }
+    }
+    for (label l = 0; j + l < m; ++l)
+    {
+        const label r = k[j + l] > kMin;
+        const bool up = v[j + l] > 0;
+        lanes[r][0][l] += up ? 1 : 0;
+        lanes[r][1][l] += up ? v[j + l] : 0;
+        lanes[r][2][l] += up ? 0 : v[j + l];
+        lanes[1][3][l] += r;
+    }
+}
+
+
+// faceRunSum: lanes of a chunk in one segment (volumes that differ)
+void faceVolumes
+(
+    const label m,
+    const scalar* __restrict__ vol,
+    const scalar* __restrict__ v,
+    scalar lanes[4][8]
+)
+{
+    const L zero = bc(0);
+    L a[4] = {zero, zero, zero, zero};
+    label j = 0;
+    for (; j + 8 <= m; j += 8)
+    {
+        const L vl = simd::load<W>(vol + j), ul = simd::load<W>(v + j);
+        const L vv = vl*ul;
+        const auto up = ul > zero;
+        a[0] = a[0] + select(up, vl, zero);
+        a[1] = a[1] + select(up, zero, vl);
+        a[2] = a[2] + select(up, vv, zero);
+        a[3] = a[3] + select(up, zero, vv);
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+        simd::store(lanes[i], a[i]);
+    }
+    for (label l = 0; j + l < m; ++l)
+    {
+        const scalar vl = vol[j + l];
+        const scalar vv = vl*v[j + l];
+        const bool up = v[j + l] > 0;
+        lanes[0][l] += up ? vl : 0;
+        lanes[1][l] += up ? 0 : vl;
+        lanes[2][l] += up ? vv : 0;
+        lanes[3][l] += up ? 0 : vv;
+    }
+}
+
+
+// mppicColumn::sorted: sort keys chunk by chunk in loops without branches
+// (vectorised)
+label descents
+(
+    const label n,
+    const scalar* __restrict__ x,
+    const label* __restrict__ id,
+    const label N,
+    const label nS,
+    const scalar xc0,
+    const scalar rdx
+)
+{
+    const label chunk = fusedParcelKernel::maxChunk;
+    label key[chunk + 1];
+    label count = 0;
+    key[0] = 0;
+    for (label p0 = 0; p0 < n; p0 += chunk)
+    {
+        const label m = n - p0 < chunk ? n - p0 : chunk;
+        for (label j = 0; j < m; ++j)
+        {
+            key[j + 1] =
+                uniformSegment(uniformCoordinate(x[p0 + j], xc0, rdx), N)*nS
+              + (nS > 1 ? id[p0 + j] : 0);
+        }
+        for (label j = 0; j < m; ++j)
+        {
+            count += key[j + 1] < key[j];
+        }
+        key[0] = key[m];
+    }
+    return count;
+}
+
+} // End anonymous namespace
+
+
+const Foam::mppic1D::simdKernels Foam::mppic1D::mppic1D_simdTable
+{
+    mppic1D_simdName, mppic1D_simdWidth, moveUniform, moveInLanes,
+    thetaSegments, thetaVolumes, faceSegments, faceVolumes, descents
+};
+
+
+// ************************************************************************* //

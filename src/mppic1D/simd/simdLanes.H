@@ -1,0 +1,477 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | mppicDenseFoam: 1D MP-PIC for dense
+     \\/     M anipulation  | particulate flows (Andrews & O'Rourke 1996)
+-------------------------------------------------------------------------------
+License
+    This file is part of mppicDenseFoam, built on OpenFOAM.
+
+    mppicDenseFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+Description
+    Eight lanes of scalars, lanes<W>: eight parcels of a chunk at once, held
+    as 8/W registers of W scalars (GCC vector types; W = 1: plain scalars).
+    W follows the instruction set of the translation unit that uses them
+    (simdKernels.H): 8 for AVX-512, 4 for AVX2, 2 for SSE2 and NEON, 1 for
+    the scalar path. Lane l always holds parcel j = l mod 8 of a chunk, so
+    sums kept in lanes and added by laneTotal give the same bits on every
+    path.
+
+    The operations are the elementwise IEEE ones (add, subtract, multiply,
+    compare, select), exact whatever W; nothing here reorders a sum.
+    Every function is always inlined, so that it takes the instruction
+    set of the function it is inlined into and no vector crosses a call
+    (lanes cross calls as scalar[8]).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef mppic1D_simdLanes_H
+#define mppic1D_simdLanes_H
+
+#include "scalar.H"
+#include "label.H"
+#include <cstdint>
+#include <cstring>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#define mppic1D_lane __attribute__((always_inline)) inline
+
+namespace Foam
+{
+namespace mppic1D
+{
+namespace simd
+{
+
+//- W scalars in one register, W labels, and a mask of W lanes
+template<int W>
+struct registerOf
+{
+    typedef scalar value __attribute__((vector_size(W*sizeof(scalar))));
+    typedef int64_t bits __attribute__((vector_size(W*sizeof(int64_t))));
+    typedef label labels __attribute__((vector_size(W*sizeof(label))));
+    typedef bits mask;
+
+    //- The register's scalars and labels at any address of a scalar
+    //  (unaligned loads and stores without a copy through memory)
+    typedef scalar valueAt
+        __attribute__((vector_size(W*sizeof(scalar)), aligned(sizeof(scalar))));
+    typedef label labelsAt
+        __attribute__((vector_size(W*sizeof(label)), aligned(sizeof(label))));
+};
+
+template<>
+struct registerOf<1>
+{
+    typedef scalar value;
+    typedef int64_t bits;
+    typedef label labels;
+    typedef bool mask;
+    typedef scalar valueAt;
+    typedef label labelsAt;
+};
+
+
+//- P registers of W lanes (P W = 8 in use): two halves of P/2, down to one
+//  register, so that every lane lives in a register and no loop indexes one
+template<int W, int P>
+struct lanesOf
+{
+    lanesOf<W, P/2> a, b;
+};
+
+template<int W>
+struct lanesOf<W, 1>
+{
+    typename registerOf<W>::value a;
+};
+
+template<int W, int P>
+struct masksOf
+{
+    masksOf<W, P/2> a, b;
+};
+
+template<int W>
+struct masksOf<W, 1>
+{
+    typename registerOf<W>::mask a;
+};
+
+
+//- Eight lanes as 8/W registers of W, and their masks
+template<int W>
+using lanes = lanesOf<W, 8/W>;
+
+template<int W>
+using masks = masksOf<W, 8/W>;
+
+
+// Elementwise operations, halves first
+#define mppic1D_laneOp(op)                                                    \
+    template<int W, int P>                                                    \
+    mppic1D_lane lanesOf<W, P> operator op                                    \
+    (const lanesOf<W, P>& x, const lanesOf<W, P>& y)                          \
+    {                                                                         \
+        return {x.a op y.a, x.b op y.b};                                      \
+    }                                                                         \
+    template<int W>                                                           \
+    mppic1D_lane lanesOf<W, 1> operator op                                    \
+    (const lanesOf<W, 1>& x, const lanesOf<W, 1>& y)                          \
+    {                                                                         \
+        return {x.a op y.a};                                                  \
+    }
+
+mppic1D_laneOp(+)
+mppic1D_laneOp(-)
+mppic1D_laneOp(*)
+#undef mppic1D_laneOp
+
+#define mppic1D_laneCompare(op)                                               \
+    template<int W, int P>                                                    \
+    mppic1D_lane masksOf<W, P> operator op                                    \
+    (const lanesOf<W, P>& x, const lanesOf<W, P>& y)                          \
+    {                                                                         \
+        return {x.a op y.a, x.b op y.b};                                      \
+    }                                                                         \
+    template<int W>                                                           \
+    mppic1D_lane masksOf<W, 1> operator op                                    \
+    (const lanesOf<W, 1>& x, const lanesOf<W, 1>& y)                          \
+    {                                                                         \
+        return {x.a op y.a};                                                  \
+    }
+
+mppic1D_laneCompare(<)
+mppic1D_laneCompare(>)
+mppic1D_laneCompare(>=)
+#undef mppic1D_laneCompare
+
+
+//- c ? x : y, lane by lane
+template<int W, int P>
+mppic1D_lane lanesOf<W, P> select
+(
+    const masksOf<W, P>& c,
+    const lanesOf<W, P>& x,
+    const lanesOf<W, P>& y
+)
+{
+    return {select(c.a, x.a, y.a), select(c.b, x.b, y.b)};
+}
+
+template<int W>
+mppic1D_lane lanesOf<W, 1> select
+(
+    const masksOf<W, 1>& c,
+    const lanesOf<W, 1>& x,
+    const lanesOf<W, 1>& y
+)
+{
+    return {c.a ? x.a : y.a};
+}
+
+
+//- x in every lane
+template<int W, int P>
+struct broadcastOf
+{
+    mppic1D_lane static lanesOf<W, P> value(const scalar x)
+    {
+        return {broadcastOf<W, P/2>::value(x), broadcastOf<W, P/2>::value(x)};
+    }
+};
+
+template<int W>
+struct broadcastOf<W, 1>
+{
+    mppic1D_lane static lanesOf<W, 1> value(const scalar x)
+    {
+        return {typename registerOf<W>::value{} + x};
+    }
+};
+
+template<int W>
+mppic1D_lane lanes<W> broadcast(const scalar x)
+{
+    return broadcastOf<W, 8/W>::value(x);
+}
+
+
+//- Lanes from and to memory (lane l at p[l]), register by register
+template<int W, int P>
+struct memoryOf
+{
+    mppic1D_lane static lanesOf<W, P> load(const scalar* __restrict__ p)
+    {
+        return {memoryOf<W, P/2>::load(p), memoryOf<W, P/2>::load(p + P/2*W)};
+    }
+
+    mppic1D_lane static void store
+    (
+        scalar* __restrict__ p,
+        const lanesOf<W, P>& x
+    )
+    {
+        memoryOf<W, P/2>::store(p, x.a);
+        memoryOf<W, P/2>::store(p + P/2*W, x.b);
+    }
+};
+
+template<int W>
+struct memoryOf<W, 1>
+{
+    mppic1D_lane static lanesOf<W, 1> load(const scalar* __restrict__ p)
+    {
+        return {*reinterpret_cast<const typename registerOf<W>::valueAt*>(p)};
+    }
+
+    mppic1D_lane static void store
+    (
+        scalar* __restrict__ p,
+        const lanesOf<W, 1>& x
+    )
+    {
+        *reinterpret_cast<typename registerOf<W>::valueAt*>(p) = x.a;
+    }
+};
+
+template<int W>
+mppic1D_lane lanes<W> load(const scalar* __restrict__ p)
+{
+    return memoryOf<W, 8/W>::load(p);
+}
+
+template<int W, int P>
+mppic1D_lane void store(scalar* __restrict__ p, const lanesOf<W, P>& x)
+{
+    memoryOf<W, P>::store(p, x);
+}
+
+
+//- Eight labels (segments) as scalars
+template<int W, int P>
+struct labelsOf
+{
+    mppic1D_lane static lanesOf<W, P> value(const label* __restrict__ k)
+    {
+        return {labelsOf<W, P/2>::value(k), labelsOf<W, P/2>::value(k + P/2*W)};
+    }
+};
+
+template<int W>
+struct labelsOf<W, 1>
+{
+    mppic1D_lane static lanesOf<W, 1> value(const label* __restrict__ k)
+    {
+        const typename registerOf<W>::labels kl =
+            *reinterpret_cast<const typename registerOf<W>::labelsAt*>(k);
+        return {__builtin_convertvector(kl, typename registerOf<W>::value)};
+    }
+};
+
+template<>
+struct labelsOf<1, 1>
+{
+    mppic1D_lane static lanesOf<1, 1> value(const label* __restrict__ k)
+    {
+        return {scalar(k[0])};
+    }
+};
+
+template<int W>
+mppic1D_lane lanes<W> segmentLanes(const label* __restrict__ k)
+{
+    return labelsOf<W, 8/W>::value(k);
+}
+
+
+//- |x| in lanes: the sign bit cleared (-0 becomes +0, which the largest
+//  speed cannot tell from -0)
+template<int W, int P>
+mppic1D_lane lanesOf<W, P> magLanes(const lanesOf<W, P>& x)
+{
+    return {magLanes(x.a), magLanes(x.b)};
+}
+
+template<int W>
+mppic1D_lane lanesOf<W, 1> magLanes(const lanesOf<W, 1>& x)
+{
+    typename registerOf<W>::bits b;
+    std::memcpy(&b, &x.a, sizeof(b));
+    b &= INT64_MAX;
+    lanesOf<W, 1> r;
+    std::memcpy(&r.a, &b, sizeof(b));
+    return r;
+}
+
+
+//- Elementwise smallest and largest (y < x ? y : x: exact)
+template<int W, int P>
+mppic1D_lane lanesOf<W, P> minLanes
+(
+    const lanesOf<W, P>& x,
+    const lanesOf<W, P>& y
+)
+{
+    return select(y < x, y, x);
+}
+
+template<int W, int P>
+mppic1D_lane lanesOf<W, P> maxLanes
+(
+    const lanesOf<W, P>& x,
+    const lanesOf<W, P>& y
+)
+{
+    return select(y > x, y, x);
+}
+
+
+//- The halves folded into one register by smallest or largest (exact)
+template<int W, int P>
+struct foldOf
+{
+    mppic1D_lane static lanesOf<W, 1> min(const lanesOf<W, P>& x)
+    {
+        return minLanes(foldOf<W, P/2>::min(x.a), foldOf<W, P/2>::min(x.b));
+    }
+
+    mppic1D_lane static lanesOf<W, 1> max(const lanesOf<W, P>& x)
+    {
+        return maxLanes(foldOf<W, P/2>::max(x.a), foldOf<W, P/2>::max(x.b));
+    }
+};
+
+template<int W>
+struct foldOf<W, 1>
+{
+    mppic1D_lane static lanesOf<W, 1> min(const lanesOf<W, 1>& x)
+    {
+        return x;
+    }
+
+    mppic1D_lane static lanesOf<W, 1> max(const lanesOf<W, 1>& x)
+    {
+        return x;
+    }
+};
+
+
+//- The halves added into one register (exact for integer counts, in
+//  any order)
+template<int W, int P>
+struct sumOf
+{
+    mppic1D_lane static lanesOf<W, 1> value(const lanesOf<W, P>& x)
+    {
+        return sumOf<W, P/2>::value(x.a) + sumOf<W, P/2>::value(x.b);
+    }
+};
+
+template<int W>
+struct sumOf<W, 1>
+{
+    mppic1D_lane static lanesOf<W, 1> value(const lanesOf<W, 1>& x)
+    {
+        return x;
+    }
+};
+
+template<int W>
+mppic1D_lane lanesOf<W, 1> foldCount(const lanes<W>& x)
+{
+    return sumOf<W, 8/W>::value(x);
+}
+
+template<int W>
+mppic1D_lane lanesOf<W, 1> foldMin(const lanes<W>& x)
+{
+    return foldOf<W, 8/W>::min(x);
+}
+
+template<int W>
+mppic1D_lane lanesOf<W, 1> foldMax(const lanes<W>& x)
+{
+    return foldOf<W, 8/W>::max(x);
+}
+
+//- The lanes of one register added (exact for integer counts)
+template<int W>
+mppic1D_lane scalar registerTotal(const lanesOf<W, 1>& x)
+{
+    scalar l[W];
+    std::memcpy(l, &x, sizeof(l));
+    scalar r = 0;
+    for (int i = 0; i < W; ++i)
+    {
+        r += l[i];
+    }
+    return r;
+}
+
+
+//- Smallest and largest of a register's lanes (exact: any order)
+template<int W>
+mppic1D_lane scalar registerMin(const lanesOf<W, 1>& x)
+{
+    scalar l[W];
+    std::memcpy(l, &x, sizeof(l));
+    scalar r = l[0];
+    for (int i = 1; i < W; ++i)
+    {
+        r = l[i] < r ? l[i] : r;
+    }
+    return r;
+}
+
+template<int W>
+mppic1D_lane scalar registerMax(const lanesOf<W, 1>& x)
+{
+    scalar l[W];
+    std::memcpy(l, &x, sizeof(l));
+    scalar r = l[0];
+    for (int i = 1; i < W; ++i)
+    {
+        r = l[i] > r ? l[i] : r;
+    }
+    return r;
+}
+
+} // End namespace simd
+
+
+//- The lanes' total, added pairwise in a fixed order
+inline scalar laneTotal(const scalar* l)
+{
+    return ((l[0] + l[1]) + (l[2] + l[3])) + ((l[4] + l[5]) + (l[6] + l[7]));
+}
+
+
+//- Whether the m volumes are one (equal bits; integer or-reduction)
+inline bool sameVolume(const label m, const scalar* __restrict__ vol)
+{
+    uint64_t v0, differ = 0;
+    std::memcpy(&v0, vol, sizeof(v0));
+    for (label j = 0; j < m; ++j)
+    {
+        uint64_t vj;
+        std::memcpy(&vj, vol + j, sizeof(vj));
+        differ |= vj ^ v0;
+    }
+    return differ == 0;
+}
+
+} // End namespace mppic1D
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
