@@ -19,7 +19,7 @@ Class
 Description
     The 1D MP-PIC model of Andrews & O'Rourke (1996): a gas on the staggered
     column grid and a cloud of parcels, advanced together by the paper's
-    implicit scheme (DESIGN.md section 2), one step per evolve():
+    implicit scheme (doc/scheme.md section 3), one step per evolve():
 
     -# provisional positions \f$ \tilde x = x^n + v^n \Delta t \f$ [24];
     -# grid state at n: \f$ p^n \f$ [22], \f$ \tau^n \f$ [7] from
@@ -40,13 +40,14 @@ Usage
     constant/cloudProperties:
     \table
         Property     | Description                        | Required | Default
-        cloudName    | name of the lagrangian/ folder     | no  | cloud
+        cloudName    | name of the lagrangian/ folder     | no  | particles
         rho          | particle material density [kg/m3]  | yes |
         restitution  | wall restitution coefficient e     | no  | 0
         sortInterval | steps between sorts of the parcels along the
-                       column (speed only; 0 never)        | no  | 20
+                       column (speed only; 0 never), integer | no | 20
         stressIterations | re-linearisations of the solids stress
-                       about theta~ per step (0: the paper's [26]) | no | 0
+                       about theta~ per step (0: the paper's [26]),
+                       integer in [0, 100]                 | no | 0
         packingTolerance | the run stops when theta exceeds
                        alphaPacked (1 + packingTolerance) | no | 0.02
         stressInterpolation | solids-stress force on a parcel: face (the
@@ -66,17 +67,22 @@ Usage
     \table
         Property  | Description                          | Required | Default
         species   | species name                         | yes |
-        nParcels  | number of parcels, > 0               | yes |
+        nParcels  | number of parcels, integer > 0       | yes |
         start     | lower end of the interval [m]        | yes |
         end       | upper end of the interval [m]        | yes |
         nParticle | real particles per parcel            | either |
         alpha     | volume fraction the set gives its interval | or |
+                    (exactly one of nParticle and alpha)
         velocity  | initial parcel velocity, Function1 of x | no | 0
         radiusRange | (rMin rMax): radii spread over a narrow size
                       distribution instead of the species radius | no |
     \endtable
     Parcels are spaced uniformly: \f$ x_j = start + (j + 1/2)(end -
-    start)/nParcels \f$.
+    start)/nParcels \f$. The names of the species and of the injection sets
+    are the user's; the sets' velocity and the gas's initialVelocity are
+    Function1 entries (velocity 0.1; velocity constant 0.1; velocity table
+    (...); velocity sine; with velocityCoeffs { ... }; or velocity { type
+    sine; ... }).
 
     constant/gasProperties:
     \table
@@ -88,6 +94,13 @@ Usage
 
     constant/g: gravity, as uniformDimensionedVectorField; its component
     along the column axis is used.
+
+    Each dictionary takes the keywords above only (a submodel's: type and
+    those of its header), and a keyword it does not take stops the run
+    (checkKeywords of checkedRead.H): a misspelt keyword is never ignored.
+    #include, #inputMode and $ expansions work as everywhere in OpenFOAM;
+    an entry that only serves $ expansions is removed after use with
+    #remove (tutorials/tertiarySettling).
 
 SourceFiles
     mppicColumn.C
@@ -114,6 +127,8 @@ SourceFiles
 #include "Enum.H"
 #include "volFields.H"
 #include "surfaceFields.H"
+
+#include <functional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -206,10 +221,8 @@ private:
             //- Particle correction flux Q = theta du_s [42], per face
             scalarField Q_;
 
-            //- theta~ of the grid system, per cell
-            scalarField thetaTilde_;
-
-            //- theta at the provisional positions, per cell
+            //- theta at the provisional positions [40], per cell: the
+            //  source of the particle continuity rows [39]
             scalarField thetaX_;
 
             //- Relative residual of the grid solve
@@ -257,8 +270,8 @@ private:
             //- Per face: gas velocity at n, parcel sums
             scalarField uF_, sVol_, sR_, sDr_, sDv_, sFr_;
 
-            //- Per face: coefficients [A1]-[A6] and theta_f [27b]
-            scalarField cA_, cB_, cC_, cD_, cE_, cF_, thetaF_;
+            //- Per face: coefficients [A1]-[A5] and theta_f [27b]
+            scalarField cA_, cB_, cC_, cD_, cE_, thetaF_;
 
             //- Per face: fluxes linear in the unknowns of the two cells:
             //  M = m0 + mL & X_L + mR & X_R, likewise Q
@@ -355,8 +368,13 @@ private:
         //- Initial gas state from gasProperties
         void initialiseGas();
 
-        //- Read parcels and gas state of the start time; false if absent
+        //- Read parcels and gas state of the start time; false if no
+        //  processor has parcels there
         bool readRestart();
+
+        //- Read this processor's parcels of the start time (io: the
+        //  IOobject of a parcel file by name)
+        void readParcels(const std::function<IOobject(const word&)>& io);
 
         //- Fail on theta >= alphaPacked, naming the dictionary
         void checkInitialPacking() const;
@@ -384,6 +402,10 @@ private:
 
         //- Per-species volume fractions
         void speciesVolumeFractions(PtrList<scalarField>& thetas) const;
+
+        //- theta^n from the parcels as they are held (start, restart);
+        //  the fused pass's sums and the gas state are formed again
+        void updateTheta();
 
         // Stages of a step
 
@@ -491,23 +513,10 @@ public:
 
             const columnMesh& column() const { return column_; }
             const parcelArrays& parcels() const { return parcels_; }
-            parcelArrays& parcels() { return parcels_; }
-            const PtrList<particleSpecies>& species() const
-            {
-                return species_;
-            }
-            const gasStateModel& gas() const { return *gas_; }
-            const dragModel& drag() const { return *drag_; }
-            const solidsStressModel& stress() const { return *stress_; }
             scalar rhoS() const { return rhoS_; }
-            scalar gx() const { return gx_; }
-            const scalarField& a() const { return a_; }
             const scalarField& M() const { return M_; }
             const scalarField& theta() const { return theta_; }
             const scalarField& Q() const { return Q_; }
-            const scalarField& thetaTilde() const { return thetaTilde_; }
-            const scalarField& thetaX() const { return thetaX_; }
-            const scalarField& pressure() const { return p_; }
             const scalarField& pTilde() const { return pTilde_; }
             const scalarField& tauTilde() const { return tauTilde_; }
             const scalarField& coeffA() const { return cA_; }
@@ -515,7 +524,6 @@ public:
             const scalarField& coeffC() const { return cC_; }
             const scalarField& coeffD() const { return cD_; }
             const scalarField& coeffE() const { return cE_; }
-            const scalarField& coeffF() const { return cF_; }
             const scalarField& thetaF() const { return thetaF_; }
             const scalarField& uTilde() const { return uT_; }
 
@@ -538,9 +546,6 @@ public:
             scalar totalParticles() const;
             label totalParcels() const;
 
-            //- Recompute theta^n from the parcels (after editing them)
-            void updateTheta();
-
 
         // Evolution
 
@@ -552,11 +557,16 @@ public:
             void updateFields();
 
             //- Write what runTime.write() does not: per-species volume
-            //  fractions and the parcels in lagrangian/<cloudName>/
+            //  fractions, the parcels in lagrangian/<cloudName>/ and the
+            //  gas state alphaRho.air, alphaRhoUf.air
             void write();
 
             //- Write the parcels of the current time
             void writeParcels() const;
+
+            //- Write the gas state a restart reads, alphaRho.air and
+            //  alphaRhoUf.air (exactly, in binary at any precision)
+            void writeGasState() const;
 
             //- Empty segments between occupied ones across which the
             //  stress jumps (the face force's uncoupled cells)
@@ -568,9 +578,6 @@ public:
 
             //- True when started from a written time's parcels
             bool restarted() const { return restarted_; }
-
-            //- True when each step makes one pass over the parcels
-            bool fused() const { return fused_; }
 
             //- Report the cost of the stages so far (ns per parcel-step,
             //  us per grid solve)

@@ -91,7 +91,14 @@ public:
 
     // Constructors
 
-        dragModel(const dictionary& dict, const scalar rhoS);
+        //- Construct from the model's dictionary, which may hold "type"
+        //  and the model's keywords only
+        dragModel
+        (
+            const dictionary& dict,
+            const scalar rhoS,
+            const wordList& keywords
+        );
 
         dragModel(const dragModel&) = delete;
 
@@ -120,12 +127,6 @@ public:
         //- True when D depends on the slip |u_G - v| (the cloud then
         //  interpolates the gas velocity to the parcels)
         virtual bool needsSlip() const
-        {
-            return false;
-        }
-
-        //- True when D depends on the gas density or void fraction
-        virtual bool needsGasState() const
         {
             return false;
         }
