@@ -24,20 +24,17 @@ import foamio
 
 def case(name, end=None, write=None):
     c = testlib.copy_case("dispersedSlug", name)
-    ctrl = os.path.join(c, "system", "controlDict")
-    for k, v in (("endTime", end), ("writeInterval", write)):
-        if v is not None:
-            testlib.run(c, "foamDictionary", "-entry", k, "-set", str(v),
-                        ctrl, log="log.foamDictionary")
+    entries = {k: v for k, v in (("endTime", end), ("writeInterval", write))
+               if v is not None}
+    if entries:
+        testlib.set_entries(os.path.join(c, "system", "controlDict"), entries)
     testlib.run(c, "blockMesh")
     return c
 
 
 def deltaT(c):
-    _, out = testlib.run(c, "foamDictionary", "-entry", "deltaT", "-value",
-                         os.path.join(c, "system", "controlDict"),
-                         log="log.foamDictionary")
-    return out.strip()
+    return testlib.get_entry(os.path.join(c, "system", "controlDict"),
+                             "deltaT")
 
 
 def main():
@@ -81,8 +78,7 @@ def main():
     # -dry-run checks the real set-up: a bad value stops it
     c = case("optDryRunBad")
     cloud = os.path.join(c, "constant", "cloudProperties")
-    testlib.run(c, "foamDictionary", "-entry", "rho", "-set", "-1000", cloud,
-                log="log.foamDictionary")
+    testlib.set_entry(cloud, "rho", -1000)
     rc, out = testlib.run(c, "mppicDenseFoam", "-dry-run", check_rc=False)
     i = out.find("FOAM FATAL IO ERROR")
     msg = " ".join(out[i:i + 800].split()) if i >= 0 else ""

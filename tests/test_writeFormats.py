@@ -48,13 +48,11 @@ def setup(name, fmt="ascii", precision=17, compression="off", cut=None):
     function objects; cut: processor 1 holds the cells below cut."""
     case = testlib.copy_case("granularSedimentation", name)
     ctrl = os.path.join(case, "system", "controlDict")
-    with open(ctrl) as f:
-        text = re.sub(r"(?ms)^functions\s*\{.*?^\}", "", f.read())
-    with open(ctrl, "w") as f:
-        f.write(text)
-    edit(case, endTime=END, writeInterval=WRITE, writeControl="runTime",
-         writeFormat=fmt, writePrecision=precision,
-         writeCompression=compression)
+    testlib.remove_entries(ctrl, "functions")
+    testlib.set_entries(ctrl, {
+        "endTime": END, "writeInterval": WRITE, "writeControl": "runTime",
+        "writeFormat": fmt, "writePrecision": precision,
+        "writeCompression": compression})
     testlib.run(case, "blockMesh")
     if cut is not None:
         xc = (np.arange(50) + 0.5)/50   # blockMesh numbers cells along y
@@ -68,14 +66,6 @@ def setup(name, fmt="ascii", precision=17, compression="off", cut=None):
                     + 'numberOfSubdomains 2;\nmethod manual;\n'
                     'coeffs { dataFile "cellDecomposition"; }\n')
     return case
-
-
-def edit(case, **entries):
-    """Set controlDict entries with foamDictionary."""
-    ctrl = os.path.join(case, "system", "controlDict")
-    for k, v in entries.items():
-        testlib.run(case, "foamDictionary", "-entry", k, "-set", str(v), ctrl,
-                    log="log.foamDictionary")
 
 
 def clone(src, name, upto, processors=False):
@@ -147,16 +137,6 @@ def restarts_exactly(name, ref, what, processors=False):
                                     + "; ".join(bad[:3])))
 
 
-def file_format(path):
-    """The format entry of an OpenFOAM file's header (gz or not)."""
-    import gzip
-    opener = gzip.open if path.endswith(".gz") else open
-    with opener(path, "rb") as f:
-        head = f.read(2000).decode(errors="replace")
-    m = re.search(r"format\s+(\w+);", head)
-    return m.group(1) if m else None
-
-
 def vtk_points(case, t):
     """Number of points foamToVTK writes for the parcels of time t."""
     testlib.run(case, "foamToVTK", "-time", str(t), log="log.foamToVTK")
@@ -178,7 +158,7 @@ def test_binary():
         testlib.run(ref, "mppicDenseFoam")
         suffix = ".gz" if compression == "on" else ""
         lag = os.path.join(ref, "1", "lagrangian", "particles")
-        fmts = {f: file_format(os.path.join(lag, f + suffix))
+        fmts = {f: foamio.header(os.path.join(lag, f + suffix))["format"]
                 if os.path.exists(os.path.join(lag, f + suffix)) else None
                 for f in ("positions", "axialPosition", "U", "d",
                           "nParticle", "typeId")}
@@ -242,10 +222,9 @@ def test_empty_processor_restart():
     testlib.run(ref, *MPIRUN, "mppicDenseFoam", "-parallel", log="log.parallel")
     counts = {}
     for t in foamio.times(os.path.join(ref, "processor1")):
-        with open(os.path.join(ref, "processor1", t, "lagrangian", "particles",
-                               "axialPosition")) as f:
-            body = f.read().split("// * *", 1)[1]
-        counts[t] = int(re.search(r"(?m)^(\d+)\s*$", body).group(1))
+        counts[t] = foamio.read_field(os.path.join(
+            ref, "processor1", t, "lagrangian", "particles",
+            "axialPosition")).size
     empty = [t for t, n in counts.items() if n == 0 and 0 < float(t) < END]
     check("emptyProcessor.ownWrite.empty", bool(empty) and counts[str(END)] > 0,
           "(parcels on processor 1 at the written times: %s; a restart "
