@@ -207,8 +207,7 @@ def radius_range():
                     " object cloudProperties; }\n"
                     + RADIUS_RANGE % (rr, fused))
         ctrl = os.path.join(case, "system", "controlDict")
-        set_entry(ctrl, "endTime", 0.5)
-        set_entry(ctrl, "writeInterval", 0.5)
+        set_entries(ctrl, {"endTime": 0.5, "writeInterval": 0.5})
         testlib.run(case, "blockMesh")
         rc, out = testlib.run(case, "mppicDenseFoam")
         cases[label] = case

@@ -167,8 +167,9 @@ def set_selectors(path, entries):
     entries of the current selection into the file, so that a later change
     of a selector would be lost.  Each selector is set as the tutorial's
     Allrun sets it: its unindented line 'key word;' (the top level), which
-    must be there exactly once, and the value the solver then reads is
-    checked through foamDictionary (expanding)."""
+    must be there exactly once.  The selectors are #remove'd once used, so
+    the check is that the file then expands (foamDictionary -expand fails
+    on a selection that names no entry) with the line set once."""
     with open(path) as f:
         text = f.read()
     for k, v in entries.items():
@@ -181,10 +182,10 @@ def set_selectors(path, entries):
     with open(path, "w") as f:
         f.write(text)
     for k, v in entries.items():
-        got = get_entry(path, k)
-        if got != str(v):
-            raise RuntimeError("%s: %s reads %r after setting it to %r"
-                               % (path, k, got, v))
+        if len(re.findall(r"(?m)^%s\s+%s;" % (re.escape(k), re.escape(str(v))),
+                          text)) != 1:
+            raise RuntimeError("%s: %s not set to %r" % (path, k, v))
+    keywords(path, expand=True)
 
 
 def row(problem, quantity, case, analytic, paper, ours, wall=None):

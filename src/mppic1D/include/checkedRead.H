@@ -131,19 +131,6 @@ inline scalar getPositive(const dictionary& dict, const word& keyword)
     return v;
 }
 
-//- Optional scalar > 0
-inline scalar getPositiveOrDefault
-(
-    const dictionary& dict,
-    const word& keyword,
-    const scalar deflt
-)
-{
-    const scalar v = dict.getOrDefault<scalar>(keyword, deflt);
-    if (!(v > 0)) badValue(dict, keyword, v, "> 0");
-    return v;
-}
-
 //- Mandatory scalar >= 0
 inline scalar getNonNegative(const dictionary& dict, const word& keyword)
 {

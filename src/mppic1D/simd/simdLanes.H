@@ -113,44 +113,29 @@ template<int W>
 using masks = masksOf<W, 8/W>;
 
 
-// Elementwise operations, halves first
-#define mppic1D_laneOp(op)                                                    \
+// Elementwise operations and comparisons, halves first: Result is lanesOf
+// (arithmetic) or masksOf (comparisons)
+#define mppic1D_laneBinary(op, Result)                                        \
     template<int W, int P>                                                    \
-    mppic1D_lane lanesOf<W, P> operator op                                    \
+    mppic1D_lane Result<W, P> operator op                                     \
     (const lanesOf<W, P>& x, const lanesOf<W, P>& y)                          \
     {                                                                         \
         return {x.a op y.a, x.b op y.b};                                      \
     }                                                                         \
     template<int W>                                                           \
-    mppic1D_lane lanesOf<W, 1> operator op                                    \
+    mppic1D_lane Result<W, 1> operator op                                     \
     (const lanesOf<W, 1>& x, const lanesOf<W, 1>& y)                          \
     {                                                                         \
         return {x.a op y.a};                                                  \
     }
 
-mppic1D_laneOp(+)
-mppic1D_laneOp(-)
-mppic1D_laneOp(*)
-#undef mppic1D_laneOp
-
-#define mppic1D_laneCompare(op)                                               \
-    template<int W, int P>                                                    \
-    mppic1D_lane masksOf<W, P> operator op                                    \
-    (const lanesOf<W, P>& x, const lanesOf<W, P>& y)                          \
-    {                                                                         \
-        return {x.a op y.a, x.b op y.b};                                      \
-    }                                                                         \
-    template<int W>                                                           \
-    mppic1D_lane masksOf<W, 1> operator op                                    \
-    (const lanesOf<W, 1>& x, const lanesOf<W, 1>& y)                          \
-    {                                                                         \
-        return {x.a op y.a};                                                  \
-    }
-
-mppic1D_laneCompare(<)
-mppic1D_laneCompare(>)
-mppic1D_laneCompare(>=)
-#undef mppic1D_laneCompare
+mppic1D_laneBinary(+, lanesOf)
+mppic1D_laneBinary(-, lanesOf)
+mppic1D_laneBinary(*, lanesOf)
+mppic1D_laneBinary(<, masksOf)
+mppic1D_laneBinary(>, masksOf)
+mppic1D_laneBinary(>=, masksOf)
+#undef mppic1D_laneBinary
 
 
 //- c ? x : y, lane by lane

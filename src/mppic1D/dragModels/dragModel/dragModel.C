@@ -39,9 +39,10 @@ Foam::mppic1D::dragModel::dragModel
     const wordList& keywords
 )
 :
-    dict_(checkModelKeywords(dict, keywords)),
     rhoS_(rhoS)
-{}
+{
+    checkModelKeywords(dict, keywords);
+}
 
 
 // ************************************************************************* //

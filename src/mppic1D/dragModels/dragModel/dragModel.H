@@ -63,9 +63,6 @@ protected:
 
     // Protected Data
 
-        //- The model's dictionary (the "drag" entry)
-        const dictionary dict_;
-
         //- Particle material density [kg/m3]
         const scalar rhoS_;
 

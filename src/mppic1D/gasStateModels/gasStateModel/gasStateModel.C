@@ -37,9 +37,9 @@ Foam::mppic1D::gasStateModel::gasStateModel
     const dictionary& dict,
     const wordList& keywords
 )
-:
-    dict_(checkModelKeywords(dict, keywords))
-{}
+{
+    checkModelKeywords(dict, keywords);
+}
 
 
 // ************************************************************************* //

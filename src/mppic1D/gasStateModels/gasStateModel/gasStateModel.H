@@ -60,12 +60,6 @@ namespace mppic1D
 
 class gasStateModel
 {
-protected:
-
-    //- The model's dictionary
-    const dictionary dict_;
-
-
 public:
 
     //- Runtime type information

@@ -37,9 +37,9 @@ Foam::mppic1D::solidsStressModel::solidsStressModel
     const dictionary& dict,
     const wordList& keywords
 )
-:
-    dict_(checkModelKeywords(dict, keywords))
-{}
+{
+    checkModelKeywords(dict, keywords);
+}
 
 
 // ************************************************************************* //

@@ -59,12 +59,6 @@ namespace mppic1D
 
 class solidsStressModel
 {
-protected:
-
-    //- The model's dictionary
-    const dictionary dict_;
-
-
 public:
 
     //- Runtime type information
