@@ -6,7 +6,18 @@
   scaled to 1e4 .. 1e7 parcels, on 1 and 2 MPI ranks; on 1 rank the fused
   parcel pass (the default) against the two-pass scheme (fusedParcelPass
   false) in the same run, as their ratio;
-- the grid solve in us per step and ns per cell for 1e2 .. 1e6 cells.
+- the grid solve in us per step and ns per cell for 1e2 .. 1e6 cells;
+- each parcel-loop path this processor runs (MPPIC_SIMD avx512, avx2,
+  sse2, scalar) at 1e6 and 1e7 parcels on one rank, against the bound of
+  this machine's memory bandwidth measured in the same run: the fused move
+  reads and writes x and v, 32 bytes per parcel-step, and the bound is
+  32 B / (the best single-core in-place bandwidth of numpy's a += 1 over
+  256 MB, beyond the caches; 16 bytes per element moved), so ratio =
+  parcel work / bound;
+- the cost of writing 1e6 parcels, ascii with 17 digits and binary: the
+  CPU time of a one-step run from a written time that writes at its end
+  minus that of the same run that does not (median of three pairs run in
+  turn).
 
 The solver times its stages itself (printed at the end of the log: the
 parcel sums and move, and the grid solve); wall time and peak resident
@@ -74,6 +85,76 @@ def balanced_decomposition(case, ncells, ranks):
                 'coeffs { dataFile "cellDecomposition"; }\n' % ranks)
 
 
+def cpu_model():
+    """The processor's model name and the vector extensions of its flags."""
+    model, flags = "unknown", set()
+    with open("/proc/cpuinfo") as f:
+        for line in f:
+            k, _, v = line.partition(":")
+            if k.strip() == "model name" and model == "unknown":
+                model = v.strip()
+            elif k.strip() in ("flags", "Features") and not flags:
+                flags = set(v.split())
+    ext = [e for e in ("avx512f", "avx2", "sse2", "asimd") if e in flags]
+    return model, ext
+
+
+def bandwidth(mbytes=256, repeats=8):
+    """Best single-core in-place bandwidth [bytes/s]: a += 1 over mbytes of
+    doubles reads and writes each element once (16 bytes moved)."""
+    import time
+    a = np.zeros(mbytes*2**20//8)
+    best = np.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        np.add(a, 1.0, out=a)
+        best = min(best, time.perf_counter() - t0)
+    return 16*a.size/best
+
+
+def loop_path(out):
+    """The parcel-loop path the log names."""
+    m = re.search(r"Parcel loops: (\w+)", out)
+    return m.group(1) if m else "?"
+
+
+def cpu_seconds(case, cmd, log):
+    """User + system CPU seconds of a command (/usr/bin/time)."""
+    env = dict(os.environ, PWD=os.path.abspath(case))
+    p = subprocess.run(["/usr/bin/time", "-f", "%U %S"] + cmd, cwd=case,
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True, env=env)
+    with open(os.path.join(case, log), "w") as f:
+        f.write(p.stdout)
+    if p.returncode:
+        raise RuntimeError("%s failed:\n%s" % (cmd, p.stdout[-2000:]))
+    u, s = p.stderr.strip().split("\n")[-1].split()
+    return float(u) + float(s)
+
+
+def write_cost(n, fmt, pairs=3):
+    """CPU seconds to write n parcels in fmt (ascii: 17 digits): a one-step
+    restart that writes at its end minus one that does not, median of
+    pairs run in turn."""
+    import shutil
+    case = setup("benchwrite_%s" % fmt, 50, n, 1, dt=2e-3)
+    ctrl = os.path.join(case, "system", "controlDict")
+    caselib.set_entries(ctrl, {"writeFormat": fmt, "writePrecision": 17,
+                               "writeControl": "timeStep",
+                               "writeInterval": 1000})
+    caselib.run(case, "mppicDenseFoam")     # writes time 0 only
+    later = os.path.join(case, "%g" % 2e-3)
+    diffs = []
+    for _ in range(pairs):
+        costs = []
+        for interval in (1, 1000):
+            shutil.rmtree(later, ignore_errors=True)
+            caselib.set_entries(ctrl, {"writeInterval": interval})
+            costs.append(cpu_seconds(case, ["mppicDenseFoam"], "log.write"))
+        diffs.append(costs[0] - costs[1])
+    return float(np.median(diffs)), diffs
+
+
 def setup(name, ncells, nparcels, steps, dt=1e-3, fused=True):
     case = caselib.copy_case("granularSedimentation", name)
     cp = os.path.join(case, "constant", "cloudProperties")
@@ -120,6 +201,7 @@ def main():
                            "mppicDenseFoam", "-parallel"], "log.run")
             ns, sums, move, gridUs, gridNs = parse_timing(out)
             rows.append({"parcels": n, "ranks": r, "steps": steps,
+                         "path": loop_path(out),
                          "pass": "fused" if fused else "two-pass",
                          "nsPerParcelStep": ns, "fastest": fastest_step(out),
                          "sums": sums, "move": move,
@@ -140,7 +222,41 @@ def main():
                      "nsPerCell": gridNs})
         print(grid[-1], flush=True)
 
+    model, ext = cpu_model()
+    bw = bandwidth()
+    bound = 32/bw*1e9
+    paths = []
+    for n in [10**6] + ([] if quick else [10**7]):
+        steps = max(25, min(200, int(3e7/n)))
+        for path in ("avx512", "avx2", "sse2", "scalar"):
+            case = setup("benchpath_%d_%s" % (n, path), 50, n, steps)
+            os.environ["MPPIC_SIMD"] = path
+            try:
+                out, rss, wall = timed(case, ["mppicDenseFoam"], "log.run")
+            except RuntimeError:
+                continue        # a path this processor cannot run
+            finally:
+                del os.environ["MPPIC_SIMD"]
+            ns = parse_timing(out)[0]
+            paths.append({"parcels": n, "path": loop_path(out),
+                          "nsPerParcelStep": ns, "fastest": fastest_step(out),
+                          "boundNs": bound, "ratio": ns/bound,
+                          "ratioFastest": fastest_step(out)/bound})
+            print(paths[-1], flush=True)
+    # bandwidth again after the runs: the machine's speed drifts
+    bw2 = bandwidth()
+    writes = []
+    for fmt in ("ascii", "binary"):
+        cost, diffs = write_cost(10**6, fmt)
+        writes.append({"parcels": 10**6, "format": fmt, "cpuSeconds": cost,
+                       "pairs": diffs})
+        print(writes[-1], flush=True)
+
     lines = ["# Benchmark: granular sedimentation column (50 cells)", "",
+             "Processor: %s (%s; %d cores); the default parcel-loop path"
+             " here: %s." % (model, ", ".join(ext) or "no vector flags",
+                             os.cpu_count(),
+                             rows[0].get("path", "?") if rows else "?"), "",
              "Timings on this shared virtual machine vary by up to +-50%"
              " between runs of the same binary; compare figures of one run.",
              "",
@@ -185,11 +301,33 @@ def main():
     for g in grid:
         lines.append("| %.0e | %.1f | %.1f |" % (g["cells"], g["gridUsPerStep"],
                                                 g["nsPerCell"]))
+    lines += ["", "Parcel-loop paths against this machine's memory bandwidth"
+              " (same run; fused pass, 1 rank). Bandwidth: best in-place"
+              " a += 1 over 256 MB, %.1f GB/s before the path runs and %.1f"
+              " after; bound = 32 bytes per parcel-step / %.1f GB/s = %.2f"
+              " ns:" % (bw/1e9, bw2/1e9, bw/1e9, bound), "",
+              "| parcels | path | parcel work [ns/parcel-step] | fastest step"
+              " | bound [ns] | ratio | ratio, fastest step |",
+              "|---|---|---|---|---|---|---|"]
+    for r in paths:
+        lines.append("| %.0e | %s | %.2f | %.2f | %.2f | %.2f | %.2f |" % (
+            r["parcels"], r["path"], r["nsPerParcelStep"], r["fastest"],
+            r["boundNs"], r["ratio"], r["ratioFastest"]))
+    lines += ["", "Writing 1e6 parcels (CPU seconds of the write: a one-step"
+              " run that writes minus one that does not, median of three"
+              " pairs):", "", "| format | CPU [s] | the three pairs [s] |",
+              "|---|---|---|"]
+    for w in writes:
+        lines.append("| %s | %.2f | %s |" % (
+            w["format"] + (" (17 digits)" if w["format"] == "ascii" else ""),
+            w["cpuSeconds"], ", ".join("%.2f" % d for d in w["pairs"])))
     os.makedirs(caselib.RESULTS, exist_ok=True)
     with open(os.path.join(caselib.RESULTS, "benchmark.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     with open(os.path.join(caselib.RESULTS, "benchmark.json"), "w") as f:
-        json.dump({"parcels": rows, "grid": grid}, f, indent=1)
+        json.dump({"cpu": model, "extensions": ext, "bandwidth": [bw, bw2],
+                   "parcels": rows, "grid": grid, "paths": paths,
+                   "writes": writes}, f, indent=1)
     print("\n".join(lines))
 
 
