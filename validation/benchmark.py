@@ -6,7 +6,11 @@
   scaled to 1e4 .. 1e7 parcels, on 1 and 2 MPI ranks; on 1 rank the fused
   parcel pass (the default) against the two-pass scheme (fusedParcelPass
   false) in the same run, as their ratio;
-- the grid solve in us per step and ns per cell for 1e2 .. 1e6 cells.
+- the grid solve in us per step and ns per cell for 1e2 .. 1e6 cells;
+- the small case per step: the granularSedimentation tutorial as it is
+  (problem 8: 500 parcels, 50 cells, 60,000 steps; 10,000 with --quick)
+  with its normal log every step, the solver's "Time loop" figure (the
+  whole loop: the step, the fields, the log, the time stepping).
 
 The solver times its stages itself (printed at the end of the log: the
 parcel sums and move, and the grid solve); wall time and peak resident
@@ -15,7 +19,8 @@ from the dictionaries; the initial write and the first step (which waits
 for every rank to start and locates the parcels once more) are excluded
 from the per-step figures; besides the mean over the steps, the fastest step is reported
 (the figure least disturbed by other load on a shared machine). Usage:
-    validation/benchmark.py [--quick] [--ranks 1,2]
+    validation/benchmark.py [--quick] [--ranks 1,2] [--small]
+(--small: the small case only, printed, nothing written).
 Writes validation/results/benchmark.md and .json.
 """
 import json
@@ -96,8 +101,37 @@ def setup(name, ncells, nparcels, steps, dt=1e-3, fused=True):
     return case
 
 
+def cpu_model():
+    with open("/proc/cpuinfo") as f:
+        m = re.search(r"model name\s*:\s*(.*)", f.read())
+    return m.group(1).strip() if m else "unknown"
+
+
+def small_case(quick):
+    """Problem 8 as the tutorial runs it (normal log, singleGraph): the
+    wall time per step of the time loop, the parcel-loop path and the CPU."""
+    case = caselib.copy_case("granularSedimentation", "bench_small")
+    if quick:
+        caselib.set_entry(os.path.join(case, "system", "controlDict"),
+                          "endTime", 10)
+    caselib.run(case, "blockMesh")
+    out, rss, wall = timed(case, ["mppicDenseFoam"], "log.run")
+    us = float(re.search(r"Time loop ([\d.e+-]+) us per step \(wall, over "
+                         r"(\d+) steps", out).group(1))
+    steps = int(re.search(r"Time loop \S+ us per step \(wall, over (\d+)",
+                          out).group(1))
+    path = re.search(r"Parcel loops: (\S+)", out).group(1)
+    row = {"usPerStep": us, "steps": steps, "path": path, "cpu": cpu_model(),
+           "wall": wall}
+    print(row, flush=True)
+    return row
+
+
 def main():
     quick = "--quick" in sys.argv
+    if "--small" in sys.argv:
+        small_case(quick)
+        return
     ranks = [1, 2]
     if "--ranks" in sys.argv:
         ranks = [int(r) for r in sys.argv[sys.argv.index("--ranks") + 1].split(",")]
@@ -144,6 +178,7 @@ def main():
         grid.append({"cells": ncells, "gridUsPerStep": gridUs,
                      "nsPerCell": gridNs})
         print(grid[-1], flush=True)
+    small = small_case(quick)
 
     lines = ["# Benchmark: granular sedimentation column (50 cells)", "",
              "Timings on this shared virtual machine vary by up to +-50%"
@@ -190,11 +225,20 @@ def main():
     for g in grid:
         lines.append("| %.0e | %.1f | %.1f |" % (g["cells"], g["gridUsPerStep"],
                                                 g["nsPerCell"]))
+    lines += ["", "Small case: the granularSedimentation tutorial as it is "
+              "(problem 8: 500 parcels, 50 cells, dt 1e-3) with its normal "
+              "log every step; the solver's time loop per step (wall, all "
+              "but the first step).", "",
+              "| steps | time loop [us/step] | parcel loops | CPU |",
+              "|---|---|---|---|",
+              "| %d | %.1f | %s | %s |" % (small["steps"], small["usPerStep"],
+                                         small["path"], small["cpu"])]
     os.makedirs(caselib.RESULTS, exist_ok=True)
     with open(os.path.join(caselib.RESULTS, "benchmark.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     with open(os.path.join(caselib.RESULTS, "benchmark.json"), "w") as f:
-        json.dump({"parcels": rows, "grid": grid}, f, indent=1)
+        json.dump({"parcels": rows, "grid": grid, "small": small}, f,
+                  indent=1)
     print("\n".join(lines))
 
 

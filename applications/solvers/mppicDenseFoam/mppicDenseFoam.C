@@ -39,6 +39,33 @@ Description
 #include "mppicColumn.H"
 #include "stepLog.H"
 #include "ReadFields.H"
+#include "timeControlFunctionObject.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+//- Whether a function object may read the fields at a step that is no write
+//  time: any but those that execute and write at write times only
+//  (executeControl and writeControl writeTime, as sets and surfaces can)
+bool fieldsReadEachStep(const Time& runTime)
+{
+    const functionObjectList& functions = runTime.functionObjects();
+    forAll(functions, i)
+    {
+        const functionObjects::timeControl* tc =
+            dynamic_cast<const functionObjects::timeControl*>(&functions[i]);
+        if
+        (
+            !tc
+         || tc->executeControl().control() != timeControl::ocWriteTime
+         || tc->writeControl().control() != timeControl::ocWriteTime
+        )
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -80,12 +107,26 @@ int main(int argc, char *argv[])
     // and once a second (stepLog)
     mppic1D::stepLog log(runTime);
 
+    // The output fields (alpha, p, U, rho of the gas) are formed at write
+    // times, and after every step when a function object may read them
+    // then (probes, or any that executes each step). The function objects
+    // are read at the first runTime.loop()
+    bool fieldsEachStep = true;
+
     while (runTime.loop())
     {
+        if (runTime.timeIndex() == runTime.startTimeIndex() + 1)
+        {
+            fieldsEachStep = fieldsReadEachStep(runTime);
+        }
+
         Info<< "Time = " << runTime.timeName() << nl << nl;
 
         column.evolve();
-        column.updateFields();
+        if (fieldsEachStep || runTime.writeTime())
+        {
+            column.updateFields();
+        }
         if (runTime.writeTime())
         {
             column.write();

@@ -238,7 +238,8 @@ private:
 
             //- Whether p_, pa_ and pb_ are those of a_ and theta_:
             //  updateFields forms them after a step, and the next step's
-            //  gridStateAtN takes them (the gas state is a pow a cell)
+            //  gridStateAtN takes them (the gas state is a pow a cell);
+            //  without that update gridStateAtN forms them
             bool gasStateCurrent_;
 
             //- Wall time of the stages [s]: parcel sums, grid, parcel move,
@@ -280,6 +281,10 @@ private:
 
             //- Per segment: u~_G and the non-drag acceleration of [35]
             scalarField uT_, acc_;
+
+            //- solveGrid's per cell: dt/dx, the convective term [16], the
+            //  constants of the linearised p~ and tau~; per face: M^{n+1}
+            scalarField dtDx_, conv_, p0_, t0_, Mnew_;
 
             //- Per segment, with stressInterpolation sparse or linear: the
             //  change of the stress acceleration towards the lower and the
@@ -334,6 +339,12 @@ private:
             //- Per species and padded cell: 1/(1 + dt D), D/(1 + dt D) and
             //  dt D/(1 + dt D)
             scalarField dragB_, dragDb_, dragDtDb_;
+
+            //- fusedSums' input to the drag model, one parcel per padded
+            //  cell: radius, slip (zero), cell; and its D
+            List<float> cellRadius_;
+            scalarField cellSlip_, cellD_;
+            labelList cellIndex_;
 
             //- [35] as v^{n+1} = B v^n + A, per species, segment and sign
             //  of v^n (fusedParcelKernel::inputs)
@@ -553,7 +564,9 @@ public:
             void evolve();
 
             //- Update the output fields registered for runTime.write()
-            //  (cheap: per cell); probes and sample read them
+            //  (per cell) and the gas state p_, pa_, pb_. The solver calls
+            //  it at write times, and after every step when a function
+            //  object may read the fields between writes (probes)
             void updateFields();
 
             //- Write what runTime.write() does not: per-species volume

@@ -411,14 +411,20 @@ void Foam::mppic1D::mppicColumn::fusedSums(const scalar dt)
     dragDtDb_.setSize(nS*(N + 2));
     if (drag)
     {
-        List<float> r(N + 2);
-        scalarField zero(N + 2, Zero), D(N + 2);
-        labelList cell(identity(N + 2));
+        List<float>& r = cellRadius_;
+        scalarField& D = cellD_;
+        if (cellIndex_.size() != N + 2)
+        {
+            r.setSize(N + 2);
+            cellSlip_.setSize(N + 2, Zero);
+            D.setSize(N + 2);
+            cellIndex_ = identity(N + 2);
+        }
         forAll(species_, s)
         {
             r = float(speciesRadius_[s]);
-            drag_->D(N + 2, r.cdata(), zero.cdata(), padRhoG_.cdata(),
-                cell.cdata(), D.data());
+            drag_->D(N + 2, r.cdata(), cellSlip_.cdata(), padRhoG_.cdata(),
+                cellIndex_.cdata(), D.data());
             for (label c = 0; c < N + 2; ++c)
             {
                 // As parcelSums and moveParcels code them

@@ -306,8 +306,16 @@ void Foam::mppic1D::mppicColumn::solveGrid(const scalar dt)
     const bool stress = stress_->active();
     const scalar rdtS = dt/rhoS_;
 
+    // dt/dx per cell (each used three times)
+    scalarField& dtDx = dtDx_;
+    forAll(dtDx, i)
+    {
+        dtDx[i] = dt/dx[i];
+    }
+
     // Explicit upwind convective term [16] per cell
-    scalarField conv(N, Zero);
+    scalarField& conv = conv_;
+    conv = 0;
     if (gas)
     {
         forAll(conv, i)
@@ -318,7 +326,9 @@ void Foam::mppic1D::mppicColumn::solveGrid(const scalar dt)
     }
 
     // Linearisation constants: p~ = p0 + pa a + pb b, tau~ = t0 + G b
-    scalarField p0(N), t0(N, Zero);
+    scalarField& p0 = p0_;
+    scalarField& t0 = t0_;
+    t0 = 0;
     forAll(p0, i)
     {
         p0[i] = p_[i] - pa_[i]*a_[i] - pb_[i]*theta_[i];
@@ -424,12 +434,12 @@ void Foam::mppic1D::mppicColumn::solveGrid(const scalar dt)
         const tensor2D JR(mR.x(), mR.y(), qR.x(), qR.y());
         const vector2D f0(m0, q0);
 
-        const scalar cl = dt/dx[l];
+        const scalar cl = dtDx[l];
         D[l] += cl*JL;
         U[l] = cl*JR;
         R[l] -= cl*f0;
 
-        const scalar ck = dt/dx[k];
+        const scalar ck = dtDx[k];
         D[k] -= ck*JR;
         L[k] = -ck*JL;
         R[k] += ck*f0;
@@ -455,7 +465,8 @@ void Foam::mppic1D::mppicColumn::solveGrid(const scalar dt)
         tauTilde_[i] = stress ? t0[i] + G_[i]*b : 0;
     }
 
-    scalarField Mnew(N + 1, Zero);
+    scalarField& Mnew = Mnew_;
+    Mnew = 0;
     for (label k = 1; k < N; ++k)
     {
         const label l = k - 1;
@@ -503,7 +514,7 @@ void Foam::mppic1D::mppicColumn::solveGrid(const scalar dt)
     {
         forAll(a_, i)
         {
-            a_[i] -= dt/dx[i]*(Mnew[i + 1] - Mnew[i]);
+            a_[i] -= dtDx[i]*(Mnew[i + 1] - Mnew[i]);
         }
     }
     M_ = Mnew;
@@ -744,7 +755,7 @@ void Foam::mppic1D::mppicColumn::evolve()
     if (system_.size() != N)
     {
         for (scalarField* f : {&p_, &pa_, &pb_, &pTilde_, &tauTilde_,
-            &thetaX_})
+            &thetaX_, &dtDx_, &conv_, &p0_, &t0_})
         {
             f->setSize(N, Zero);
         }
@@ -756,7 +767,7 @@ void Foam::mppic1D::mppicColumn::evolve()
         }
         for (scalarField* f : {&uF_, &sVol_, &sR_, &sDr_, &sDv_, &sFr_,
             &cA_, &cB_, &cC_, &cD_, &cE_, &thetaF_, &m0_, &q0_,
-            &uT_, &acc_})
+            &uT_, &acc_, &Mnew_})
         {
             f->setSize(N + 1, Zero);
         }

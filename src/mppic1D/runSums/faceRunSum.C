@@ -74,18 +74,37 @@ void Foam::mppic1D::faceRunSum::add
         return;
     }
 
+    // Per parcel, the run in registers (the members would be stored and
+    // read back each parcel: sums_ may alias them)
     if (differ || kMax > kMin)
     {
+        scalar* __restrict__ sums = sums_.data();
+        label keyRun = key_;
+        scalar r0 = run_[0], r1 = run_[1], r2 = run_[2], r3 = run_[3];
         for (label j = 0; j < m; ++j)
         {
             const label key = k[j]*nS + (s ? s[j] : 0);
-            if (key != key_) start(key);
+            if (key != keyRun)
+            {
+                scalar* f = sums + 4*keyRun;
+                f[0] += r0;
+                f[1] += r1;
+                f[2] += r2;
+                f[3] += r3;
+                r0 = r1 = r2 = r3 = 0;
+                keyRun = key;
+            }
             const bool up = v[j] > 0;
-            run_[0] += up ? vol[j] : 0;
-            run_[1] += up ? 0 : vol[j];
-            run_[2] += up ? vol[j]*v[j] : 0;
-            run_[3] += up ? 0 : vol[j]*v[j];
+            r0 += up ? vol[j] : 0;
+            r1 += up ? 0 : vol[j];
+            r2 += up ? vol[j]*v[j] : 0;
+            r3 += up ? 0 : vol[j]*v[j];
         }
+        key_ = keyRun;
+        run_[0] = r0;
+        run_[1] = r1;
+        run_[2] = r2;
+        run_[3] = r3;
         return;
     }
 

@@ -63,14 +63,28 @@ void Foam::mppic1D::thetaRunSum::add
         return;
     }
 
+    // Per parcel, the run in registers (the members would be stored and
+    // read back each parcel: pad_ may alias them)
     if (kMax > kMin)
     {
+        scalar* __restrict__ pad = pad_.data();
+        label kRun = k_;
+        scalar lo = lo_, hi = hi_;
         for (label j = 0; j < m; ++j)
         {
-            if (k[j] != k_) start(k[j]);
-            lo_ += (1 - w[j])*vol[j];
-            hi_ += w[j]*vol[j];
+            if (k[j] != kRun)
+            {
+                pad[kRun] += lo;
+                pad[kRun + 1] += hi;
+                kRun = k[j];
+                lo = hi = 0;
+            }
+            lo += (1 - w[j])*vol[j];
+            hi += w[j]*vol[j];
         }
+        k_ = kRun;
+        lo_ = lo;
+        hi_ = hi;
         return;
     }
 
