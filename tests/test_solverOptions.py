@@ -9,7 +9,11 @@
   the normal run gives (the dry run checks the real set-up);
 - -postProcess -func singleGraph on the written times gives the profiles
   the run's own singleGraph wrote (numerically equal: the run samples the
-  fields in memory, -postProcess reads them back from 17-digit files).
+  fields in memory, -postProcess reads them back from 17-digit files);
+- the output fields formed at write times only (singleGraph executes at
+  write times, or -noFunctionObjects) are written byte for byte as with a
+  function object that reads them every step (probes: the fields formed
+  after every step), and the probe's last value is the written p there.
 """
 import filecmp
 import os
@@ -40,7 +44,63 @@ def deltaT(c):
     return out.strip()
 
 
+def written_files(c):
+    """Relative paths of the files of the written times, but for
+    uniform/functionObjects (where the function objects keep their state)."""
+    files = []
+    for t in foamio.times(c):
+        for root, _, names in os.walk(os.path.join(c, t)):
+            files += [os.path.relpath(os.path.join(root, f), c) for f in names
+                      if "functionObjects" not in root]
+    return sorted(files)
+
+
+def fields_at_write_times():
+    lazy = case("optFieldsLazy", end=0.1, write=0.05)
+    _, out = testlib.run(lazy, "mppicDenseFoam")
+    bare = case("optFieldsBare", end=0.1, write=0.05)
+    testlib.run(bare, "mppicDenseFoam", "-noFunctionObjects")
+    eager = case("optFieldsEager", end=0.1, write=0.05)
+    with open(os.path.join(eager, "system", "controlDict"), "a") as f:
+        f.write("\nfunctions\n{\n    pMid\n    {\n        type probes;"
+                "\n        libs (\"libsampling.so\");\n        fields (p);"
+                "\n        probeLocations ((0.5 0.51 0.5));\n    }\n}\n")
+    testlib.run(eager, "mppicDenseFoam")
+    files = written_files(eager)
+    differ = [f for f in files for c in (lazy, bare)
+              if not os.path.exists(os.path.join(c, f))
+              or not filecmp.cmp(os.path.join(eager, f), os.path.join(c, f),
+                                 shallow=False)]
+    steps = out.count("\nTime = ")
+    check("options.fieldsAtWriteTimes",
+          len(files) > 10 and written_files(lazy) == files
+          and written_files(bare) == files and not differ,
+          "(%d files of %s written alike with fields formed at write times"
+          " only and with probes reading them each step; %d differ: %s)"
+          % (len(files), foamio.times(eager), len(differ), differ[:3]))
+
+    # the probe read fields formed every step: a new value each step (p
+    # changes every step there; fields of the last write time would
+    # repeat), and at the last step the p written then at its cell
+    dat = os.path.join(eager, "postProcessing", "pMid", "0", "p")
+    rows = np.loadtxt(dat, comments="#", ndmin=2) if os.path.exists(dat) \
+        else np.zeros((0, 2))
+    t = foamio.times(eager)[-1]
+    p = foamio.read_field(os.path.join(eager, t, "p"))
+    cell = int(np.argmin(np.abs(foamio.cell_centres(eager) - 0.51)))
+    changed = int(np.count_nonzero(np.diff(rows[:, 1])))
+    ok = (len(rows) == steps and changed == steps - 1
+          and abs(rows[-1, 1] - p[cell]) <= 1e-12*abs(p[cell]))
+    check("options.probesEachStep", ok,
+          "(%d probe rows for %d steps, %d changed from the step before; "
+          "last %s, written p %s)" % (len(rows), steps, changed,
+                                      rows[-1, 1] if len(rows) else None,
+                                      p[cell]))
+
+
 def main():
+    fields_at_write_times()
+
     # -dry-run: nothing written
     c = case("optDryRun")
     rc, out = testlib.run(c, "mppicDenseFoam", "-dry-run", check_rc=False)
