@@ -18,6 +18,10 @@
   CPU time of a one-step run from a written time that writes at its end
   minus that of the same run that does not (median of three pairs run in
   turn).
+- the small case per step: the granularSedimentation tutorial as it is
+  (problem 8: 500 parcels, 50 cells, 60,000 steps; 10,000 with --quick)
+  with its normal log every step, the solver's "Time loop" figure (the
+  whole loop: the step, the fields, the log, the time stepping).
 
 The solver times its stages itself (printed at the end of the log: the
 parcel sums and move, and the grid solve); wall time and peak resident
@@ -26,7 +30,8 @@ from the dictionaries; the initial write and the first step (which waits
 for every rank to start and locates the parcels once more) are excluded
 from the per-step figures; besides the mean over the steps, the fastest step is reported
 (the figure least disturbed by other load on a shared machine). Usage:
-    validation/benchmark.py [--quick] [--ranks 1,2]
+    validation/benchmark.py [--quick] [--ranks 1,2] [--small]
+(--small: the small case only, printed, nothing written).
 Writes validation/results/benchmark.md and .json.
 """
 import json
@@ -172,8 +177,30 @@ def setup(name, ncells, nparcels, steps, dt=1e-3, fused=True):
     return case
 
 
+def small_case(quick):
+    """Problem 8 as the tutorial runs it (normal log, singleGraph): the
+    wall time per step of the time loop, the parcel-loop path and the CPU."""
+    case = caselib.copy_case("granularSedimentation", "bench_small")
+    if quick:
+        caselib.set_entry(os.path.join(case, "system", "controlDict"),
+                          "endTime", 10)
+    caselib.run(case, "blockMesh")
+    out, rss, wall = timed(case, ["mppicDenseFoam"], "log.run")
+    us = float(re.search(r"Time loop ([\d.e+-]+) us per step \(wall, over "
+                         r"(\d+) steps", out).group(1))
+    steps = int(re.search(r"Time loop \S+ us per step \(wall, over (\d+)",
+                          out).group(1))
+    row = {"usPerStep": us, "steps": steps, "path": loop_path(out),
+           "cpu": cpu_model()[0], "wall": wall}
+    print(row, flush=True)
+    return row
+
+
 def main():
     quick = "--quick" in sys.argv
+    if "--small" in sys.argv:
+        small_case(quick)
+        return
     ranks = [1, 2]
     if "--ranks" in sys.argv:
         ranks = [int(r) for r in sys.argv[sys.argv.index("--ranks") + 1].split(",")]
@@ -221,6 +248,7 @@ def main():
         grid.append({"cells": ncells, "gridUsPerStep": gridUs,
                      "nsPerCell": gridNs})
         print(grid[-1], flush=True)
+    small = small_case(quick)
 
     model, ext = cpu_model()
     bw = bandwidth()
@@ -321,13 +349,21 @@ def main():
         lines.append("| %s | %.2f | %s |" % (
             w["format"] + (" (17 digits)" if w["format"] == "ascii" else ""),
             w["cpuSeconds"], ", ".join("%.2f" % d for d in w["pairs"])))
+    lines += ["", "Small case: the granularSedimentation tutorial as it is "
+              "(problem 8: 500 parcels, 50 cells, dt 1e-3) with its normal "
+              "log every step; the solver's time loop per step (wall, all "
+              "but the first step).", "",
+              "| steps | time loop [us/step] | parcel loops | CPU |",
+              "|---|---|---|---|",
+              "| %d | %.1f | %s | %s |" % (small["steps"], small["usPerStep"],
+                                         small["path"], small["cpu"])]
     os.makedirs(caselib.RESULTS, exist_ok=True)
     with open(os.path.join(caselib.RESULTS, "benchmark.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     with open(os.path.join(caselib.RESULTS, "benchmark.json"), "w") as f:
         json.dump({"cpu": model, "extensions": ext, "bandwidth": [bw, bw2],
                    "parcels": rows, "grid": grid, "paths": paths,
-                   "writes": writes}, f, indent=1)
+                   "writes": writes, "small": small}, f, indent=1)
     print("\n".join(lines))
 
 
