@@ -22,6 +22,25 @@ import foamio
 NP = "2"
 MPIRUN = ["mpirun", "--oversubscribe", "-np", NP]
 
+# Sets of one species with different nParticle, one of them with a size
+# distribution: nParticle and radius held per parcel. Cut at 0.75 m, each
+# processor starts with one set only (its own parcels share one value) and
+# receives the other set's parcels as the slug settles
+STORED = """
+cloudName       particles;
+rho             1000;
+species { particles { radius 1e-3; } }
+drag { type ORourke; ReynoldsTerm false; }
+solidsStress { type HarrisCrighton; Ps 5; alphaPacked 0.7; }
+injection
+{
+    lower { species particles; nParcels 250; start 0.5; end 0.75;
+            nParticle 47746; }
+    upper { species particles; nParcels 500; start 0.75; end 1;
+            nParticle 23873; %s}
+}
+"""
+
 BINARY = """
 cloudName       particles;
 rho             1000;
@@ -94,7 +113,7 @@ def compare(name, serial, parallel, times, species=("alpha.particles",)):
             worstX = np.inf
             continue
         worstX = max(worstX, np.abs(xs - xp).max())
-        for k in ("nParticle",):
+        for k in ("nParticle", "d", "typeId"):
             exact = exact and ps[k].sum() == pp[k].sum() and \
                 np.array_equal(np.sort(ps[k]), np.sort(pp[k]))
     check(name + ".fields", worstA < 1e-10,
@@ -103,7 +122,8 @@ def compare(name, serial, parallel, times, species=("alpha.particles",)):
     check(name + ".parcels", worstX < 1e-8,
           "(max |x serial - x parallel| of sorted parcels %.2e)" % worstX)
     check(name + ".particleNumber", exact,
-          "(same parcel count and real particles, exactly)")
+          "(same parcel count, and nParticle, d and typeId of the parcels,"
+          " exactly)")
 
 
 def main():
@@ -144,7 +164,23 @@ def main():
     check("parallel.restart", same,
           "(processor fields and parcels at 10 s of 0-5-10 s equal 0-10 s)")
 
-    # 5. the reconstructed case converts with foamToVTK
+    # 5. nParticle per parcel (the fused pass), and radius too (two passes),
+    # with parcels moving between processors
+    for tag, extra in (("number", ""),
+                       ("radius", "radiusRange (8e-4 1.2e-3); ")):
+        cloud = STORED % extra
+        s5 = prepare("parStored_%s_serial" % tag, 10, cloud=cloud)
+        p5 = prepare("parStored_%s" % tag, 10, cloud=cloud, cut=0.75)
+        run_serial(s5)
+        run_parallel(p5)
+        log = open(os.path.join(p5, "log.parallel")).read()
+        stored = "nParticle per parcel, radius per %s" % (
+            "parcel" if extra else "species")
+        check("parallel.stored_%s.log" % tag, stored in log,
+              "(the log names the storage: %s)" % stored)
+        compare("parallel.stored_%s" % tag, s5, p5, [5, 10])
+
+    # 6. the reconstructed case converts with foamToVTK
     testlib.run(p, "foamToVTK", "-time", "10")
     vtp = os.path.join(p, "VTK", "lagrangian", "particles")
     check("parallel.foamToVTK", os.path.isdir(vtp) and any(

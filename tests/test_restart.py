@@ -11,6 +11,10 @@ problem 8, 50 cells, 500 parcels, ascii writePrecision 17).
   one ends bitwise equal to the uninterrupted run;
 - with 50000 parcels (the fused kernel's one-loop path), a restart from
   1 s writes at 2 s files byte-identical to the uninterrupted run's;
+- parcels whose nParticle or radius is held per parcel (sets of one
+  species with different nParticle, one with radiusRange): a restart
+  from 1 s writes at 2 s files byte-identical to the uninterrupted run's,
+  and holds them as the uninterrupted run does;
 - restart from a half-written latest time: the solver must either stop
   with FOAM FATAL or continue exactly (bitwise equal at 3 s); running on
   from a wrong state without a word is a failure.  Besides whatever the
@@ -342,7 +346,39 @@ def test_dense():
           % (n, "byte-identical" if ok else "DIFFER: %s" % diff[:3], share))
 
 
+def test_storage():
+    """nParticle, and with radiusRange the radius, per parcel: the restart
+    reads them back from nParticle and d and finds them varying again."""
+    for tag, extra in (("number", ""),
+                       ("radius", "radiusRange (8e-4 1.2e-3); ")):
+        full = setup("restartStored_" + tag, 2, 1)
+        with open(os.path.join(full, "constant", "cloudProperties")) as f:
+            text = f.read()
+        text = re.sub(
+            r"(?ms)^injection\s*\{.*?^\}",
+            "injection\n{\n"
+            "    lower { species particles; nParcels 250; start 0.5;"
+            " end 0.75; nParticle 47746; }\n"
+            "    upper { species particles; nParcels 500; start 0.75;"
+            " end 1; nParticle 23873; %s}\n}" % extra, text)
+        with open(os.path.join(full, "constant", "cloudProperties"), "w") as f:
+            f.write(text)
+        _, out = testlib.run(full, "mppicDenseFoam")
+        case = clone(full, "restartStored_%s_from" % tag, upto=1)
+        _, out2 = testlib.run(case, "mppicDenseFoam", log="log.restart")
+        ok, n, diff = same_files(full, case, "2")
+        stored = re.findall(r"Parcel storage: (.*)", out)
+        check("restart.stored_" + tag,
+              ok and stored and stored == re.findall(r"Parcel storage: (.*)",
+                                                     out2)
+              and "nParticle per parcel" in stored[0],
+              "(restart from 1 s: %d files at 2 s %s; storage %s, on restart"
+              " %s)" % (n, "byte-identical" if ok else "DIFFER: %s" % diff[:3],
+                        stored, re.findall(r"Parcel storage: (.*)", out2)))
+
+
 if __name__ == "__main__":
+    test_storage()
     test_dense()
     test_every_time()
     ref3 = setup("restartRef3", 3, 0.5)

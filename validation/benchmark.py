@@ -185,6 +185,22 @@ def main():
                 n, a["nsPerParcelStep"], b["nsPerParcelStep"],
                 a["nsPerParcelStep"]/b["nsPerParcelStep"],
                 a["fastest"]/b["fastest"]))
+    # Memory per parcel: the slope of the peak resident set between the
+    # two largest sizes (1 rank), free of the solver's fixed part; the
+    # scheduled sort (every 20 steps) holds a key of 4 bytes a parcel
+    big = sorted(set(r["parcels"] for r in rows))[-2:]
+    lines += ["", "Memory per parcel, 1 rank: slope of the peak resident set"
+              " between %.0e and %.0e parcels (one radius and nParticle per"
+              " species: x, v and a 2-byte species index, 18 bytes, and the"
+              " sort's key, 4):" % tuple(big), "",
+              "| pass | bytes/parcel |", "|---|---|"]
+    for kind in ("two-pass", "fused"):
+        ends = [[r for r in rows if r["parcels"] == n and r["ranks"] == 1
+                 and r["pass"] == kind] for n in big]
+        if all(ends):
+            lines.append("| %s | %.1f |" % (kind, (
+                ends[1][0]["peakRSS_MB"] - ends[0][0]["peakRSS_MB"])*2**20
+                / (big[1] - big[0])))
     lines += ["", "| cells | grid solve [us/step] | [ns/cell] |",
               "|---|---|---|"]
     for g in grid:

@@ -129,7 +129,7 @@ Foam::label Foam::mppic1D::fusedParcelKernel::chunkCode
 (
     const label m,
     const label* kNext,
-    const label* typeId,
+    const speciesIndex* typeId,
     const label N
 )
 {
@@ -160,7 +160,7 @@ void Foam::mppic1D::fusedParcelKernel::locateNext
     const label m,
     const scalar* x,
     const scalar* v,
-    const label* typeId,
+    const speciesIndex* typeId,
     const scalar dt,
     outputs& out
 ) const

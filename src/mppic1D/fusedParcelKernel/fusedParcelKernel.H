@@ -41,6 +41,7 @@ SourceFiles
 #define mppic1D_fusedParcelKernel_H
 
 #include "columnMesh.H"
+#include "speciesIndex.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -74,7 +75,7 @@ public:
         const scalar* A;
 
         //- Species of each parcel (null: one species)
-        const label* typeId;
+        const speciesIndex* typeId;
 
         //- Per segment, the stress acceleration's change towards the lower
         //  and upper segment (mppicColumn::accLo_, accHi_); null: none
@@ -180,7 +181,7 @@ public:
         (
             const label m,
             const label* kNext,
-            const label* typeId,
+            const speciesIndex* typeId,
             const label N
         );
 
@@ -232,7 +233,7 @@ public:
             const label m,
             const scalar* x,
             const scalar* v,
-            const label* typeId,
+            const speciesIndex* typeId,
             const scalar dt,
             outputs& out
         ) const;

@@ -178,7 +178,7 @@ void Foam::mppic1D::mppicColumn::speciesVolumeFractions
     forAll(thetas, s) thetas.set(s, new scalarField(N + 2, Zero));
 
     const scalarField& x = parcels_.x();
-    const labelList& id = parcels_.typeId();
+    const List<speciesIndex>& id = parcels_.typeId();
     forAll(x, p)
     {
         const label k = column_.segment(x[p]);
@@ -294,6 +294,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
     ),
     drag_(dragModel::New(cloudDict_.subDict("drag"), gasDict_, rhoS_)),
     stress_(solidsStressModel::New(cloudDict_.subDict("solidsStress"))),
+    parcels_(species_.size()),
     residual_(0),
     maxParcelSpeed_(GREAT),
     restarted_(false),

@@ -305,7 +305,8 @@ private:
             bool fused_;
 
             //- True when nParticle is read per parcel (it varies within
-            //  a species); otherwise speciesVolume_ holds each parcel's
+            //  a species; parcelArrays then holds it per parcel on every
+            //  processor); otherwise speciesVolume_ holds each parcel's
             bool perParcelNumber_;
 
             //- Per species: the parcels' radius (as stored, single

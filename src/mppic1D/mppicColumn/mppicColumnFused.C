@@ -54,16 +54,15 @@ void Foam::mppic1D::mppicColumn::selectParcelPass()
     // Radius and nParticle range of each species over all processors
     scalarField rMin(nS, GREAT), rMax(nS, -GREAT);
     scalarField nMin(nS, GREAT), nMax(nS, -GREAT);
-    const List<float>& r = parcels_.radius();
-    const scalarField& nP = parcels_.nParticle();
-    const labelList& id = parcels_.typeId();
-    forAll(r, p)
+    const List<speciesIndex>& id = parcels_.typeId();
+    forAll(id, p)
     {
         const label s = id[p];
-        rMin[s] = min(rMin[s], scalar(r[p]));
-        rMax[s] = max(rMax[s], scalar(r[p]));
-        nMin[s] = min(nMin[s], nP[p]);
-        nMax[s] = max(nMax[s], nP[p]);
+        const scalar r = parcels_.radius(p), nP = parcels_.nParticle(p);
+        rMin[s] = min(rMin[s], r);
+        rMax[s] = max(rMax[s], r);
+        nMin[s] = min(nMin[s], nP);
+        nMax[s] = max(nMax[s], nP);
     }
     for (scalarField* f : {&rMin, &nMin})
     {
@@ -94,6 +93,12 @@ void Foam::mppic1D::mppicColumn::selectParcelPass()
         speciesVolume_[s] = nMin[s]*(4.0/3.0*M_PI)*rs*rs*rs;
     }
 
+    // The fused pass reads nParticle per parcel on every processor
+    if (perParcelNumber_)
+    {
+        parcels_.storeNumberPerParcel();
+    }
+
     const bool cellwise = !drag_->active() || drag_->cellwise();
     fused_ = fusedRequested_ && cellwise && oneRadius;
 
@@ -120,6 +125,18 @@ void Foam::mppic1D::mppicColumn::selectParcelPass()
         }
     }
     Info<< nl;
+
+    // Storage: nParticle and radius per parcel where they vary within a
+    // species (on any processor)
+    const bool numberStored =
+        returnReduce(parcels_.numberPerParcel(), orOp<bool>());
+    const bool radiusStored =
+        returnReduce(parcels_.radiusPerParcel(), orOp<bool>());
+    Info<< "Parcel storage: "
+        << returnReduce(parcels_.bytesPerParcel(), maxOp<label>())
+        << " bytes a parcel (nParticle per "
+        << (numberStored ? "parcel" : "species") << ", radius per "
+        << (radiusStored ? "parcel" : "species") << ")" << nl;
 
     // The instruction-set path of the parcel loops (chosen at load)
     simdKernels::check();
@@ -177,8 +194,8 @@ void Foam::mppic1D::mppicColumn::fusedPass(const scalar dt)
     const label n = parcels_.size();
     scalar* x = parcels_.x().data();
     scalar* v = parcels_.v().data();
-    const scalar* nP = parcels_.nParticle().cdata();
-    const label* id = parcels_.typeId().cdata();
+    const scalar* nP = parcels_.nParticleData();
+    const speciesIndex* id = parcels_.typeId().cdata();
     const scalar* rS = speciesRadius_.cdata();
     const scalar* volS = speciesVolume_.cdata();
 

@@ -87,11 +87,7 @@ void Foam::mppic1D::mppicColumn::readParcels
                 << column_.xMax() << " m, " << species_.size()
                 << " species)" << nl << exit(FatalIOError);
         }
-        parcels_.x()[p] = x[p];
-        parcels_.v()[p] = U[p] & e;
-        parcels_.radius()[p] = 0.5*d[p];
-        parcels_.nParticle()[p] = nParticle[p];
-        parcels_.typeId()[p] = typeId[p];
+        parcels_.set(p, x[p], U[p] & e, nParticle[p], 0.5*d[p], typeId[p]);
     }
 }
 
@@ -573,15 +569,18 @@ void Foam::mppic1D::mppicColumn::writeParcels() const
         .writeList<scalar>
         (
             n,
-            [&](const label p) { return scalar(2*parcels_.radius()[p]); }
+            [&](const label p) { return scalar(2*parcels_.radius(p)); }
         );
     parcelListWriter(io("nParticle"), "scalarField")
         .writeList<scalar>
         (
-            n, [&](const label p) { return parcels_.nParticle()[p]; }
+            n, [&](const label p) { return parcels_.nParticle(p); }
         );
     parcelListWriter(io("typeId"), "labelField")
-        .writeList<label>(n, [&](const label p) { return parcels_.typeId()[p]; });
+        .writeList<label>
+        (
+            n, [&](const label p) { return label(parcels_.typeId()[p]); }
+        );
 }
 
 

@@ -175,11 +175,10 @@ void Foam::mppic1D::mppicColumn::inject()
             const scalar r = float(radius(j));
             const scalar nParticle =
                 nGiven > 0 ? nGiven : parcelVolume/particleSpecies::volume(r);
-            parcels_.x()[p] = x;
-            parcels_.v()[p] = velocity ? velocity->value(x) : 0;
-            parcels_.nParticle()[p] = nParticle;
-            parcels_.radius()[p] = r;
-            parcels_.typeId()[p] = id;
+            parcels_.set
+            (
+                p, x, velocity ? velocity->value(x) : 0, nParticle, r, id
+            );
             nSum += nParticle;
             ++p;
         }

@@ -43,11 +43,8 @@ bool Foam::mppic1D::mppicColumn::transferParcels()
     const label nProcs = Pstream::nProcs();
     const labelList& owner = column_.cellProc();
 
-    scalarField& x = parcels_.x();
-    scalarField& v = parcels_.v();
-    scalarField& np = parcels_.nParticle();
-    List<float>& r = parcels_.radius();
-    labelList& id = parcels_.typeId();
+    const scalarField& x = parcels_.x();
+    const scalarField& v = parcels_.v();
 
     // Who owns each parcel's cell now; most steps nobody moves over
     List<DynamicList<label>> leaving(nProcs);
@@ -72,12 +69,19 @@ bool Foam::mppic1D::mppicColumn::transferParcels()
     {
         if (proc == me) continue;
         const labelList& list = leaving[proc];
+        scalarField np(list.size());
+        List<float> r(list.size());
+        labelList id(list.size());
+        forAll(list, j)
+        {
+            np[j] = parcels_.nParticle(list[j]);
+            r[j] = parcels_.radius(list[j]);
+            id[j] = parcels_.typeId()[list[j]];
+        }
         UOPstream os(proc, buffers);
         os  << scalarField(UIndirectList<scalar>(x, list))
             << scalarField(UIndirectList<scalar>(v, list))
-            << scalarField(UIndirectList<scalar>(np, list))
-            << List<float>(UIndirectList<float>(r, list))
-            << labelList(UIndirectList<label>(id, list));
+            << np << r << id;
     }
     buffers.finishedSends();
 
@@ -85,12 +89,7 @@ bool Foam::mppic1D::mppicColumn::transferParcels()
     forAll(x, p)
     {
         if (owner[column_.cellOf(x[p])] != me) continue;
-        x[nKeep] = x[p];
-        v[nKeep] = v[p];
-        np[nKeep] = np[p];
-        r[nKeep] = r[p];
-        id[nKeep] = id[p];
-        ++nKeep;
+        parcels_.copy(p, nKeep++);
     }
     parcels_.setSize(nKeep);
 
@@ -105,11 +104,7 @@ bool Foam::mppic1D::mppicColumn::transferParcels()
         parcels_.setSize(n0 + rx.size());
         forAll(rx, j)
         {
-            parcels_.x()[n0 + j] = rx[j];
-            parcels_.v()[n0 + j] = rv[j];
-            parcels_.nParticle()[n0 + j] = rn[j];
-            parcels_.radius()[n0 + j] = rr[j];
-            parcels_.typeId()[n0 + j] = rid[j];
+            parcels_.set(n0 + j, rx[j], rv[j], rn[j], rr[j], rid[j]);
         }
     }
     return true;

@@ -139,12 +139,13 @@ void Foam::mppic1D::mppicColumn::provisional
     seg.setSize(n);
     D.setSize(n, Zero);
     scalar w[chunkSize];
+    float r[chunkSize];
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
         const label m = min(label(chunkSize), n - p0);
         provisionalChunk
         (
-            m, &x[p0], &v[p0], &parcels_.radius()[p0], dt_, &seg[p0], w,
+            m, &x[p0], &v[p0], parcels_.radii(p0, m, r), dt_, &seg[p0], w,
             &D[p0]
         );
     }
@@ -156,7 +157,6 @@ void Foam::mppic1D::mppicColumn::parcelSums(const scalar dt)
     const label n = parcels_.size();
     const scalarField& x = parcels_.x();
     const scalarField& v = parcels_.v();
-    const List<float>& r = parcels_.radius();
 
     const bool drag = drag_->active();
 
@@ -168,6 +168,7 @@ void Foam::mppic1D::mppicColumn::parcelSums(const scalar dt)
     sFr_ = 0;
 
     scalar vol[chunkSize], w[chunkSize], D[chunkSize];
+    float r[chunkSize];
     label seg[chunkSize];
 
     // Run-length sums: consecutive parcels of one segment (the parcels
@@ -181,7 +182,10 @@ void Foam::mppic1D::mppicColumn::parcelSums(const scalar dt)
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
         const label m = min(label(chunkSize), n - p0);
-        provisionalChunk(m, &x[p0], &v[p0], &r[p0], dt, seg, w, D);
+        provisionalChunk
+        (
+            m, &x[p0], &v[p0], parcels_.radii(p0, m, r), dt, seg, w, D
+        );
 
         // theta(x~) [40]
         for (label j = 0; j < m; ++j)
@@ -573,16 +577,19 @@ void Foam::mppic1D::mppicColumn::moveParcels(const scalar dt)
     scalar vMax = 0;
     thetaRunSum thetaNew(padTheta_);
 
-    const List<float>& r = parcels_.radius();
     label seg[chunkSize], kNew[chunkSize];
     scalar w[chunkSize], D[chunkSize], wNew[chunkSize], vol[chunkSize];
+    float r[chunkSize];
 
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
         // Segment and drag of x~ again, as parcelSums had them: cheaper
         // than storing them per parcel (memory traffic)
         const label m = min(label(chunkSize), n - p0);
-        provisionalChunk(m, &x[p0], &v[p0], &r[p0], dt, seg, w, D);
+        provisionalChunk
+        (
+            m, &x[p0], &v[p0], parcels_.radii(p0, m, r), dt, seg, w, D
+        );
 
         for (label j = 0; j < m; ++j)
         {

@@ -17,15 +17,135 @@ License
 
 #include "parcelArrays.H"
 
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::mppic1D::parcelArrays::parcelArrays(const label nSpecies)
+:
+    numberPerParcel_(false),
+    radiusPerParcel_(false),
+    speciesNumber_(nSpecies, Zero),
+    speciesRadius_(nSpecies, 0.0f)
+{}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+// A quantity held per species (perSpecies) until its parcels differ, then
+// per parcel (perParcel, while stored): from now on per parcel
+template<class PerParcel, class PerSpecies>
+void storePerParcel
+(
+    PerParcel& perParcel,
+    const PerSpecies& perSpecies,
+    const Foam::UList<Foam::mppic1D::speciesIndex>& typeId,
+    bool& stored
+)
+{
+    if (stored) return;
+    perParcel.setSize(typeId.size());
+    forAll(perParcel, p)
+    {
+        perParcel[p] = perSpecies[typeId[p]];
+    }
+    stored = true;
+}
+
+// Set parcel p of species s to value: the species' value, the first of
+// its parcels to be set (0: none yet), or else from now on per parcel
+template<class PerParcel, class PerSpecies, class Type>
+void setValue
+(
+    PerParcel& perParcel,
+    PerSpecies& perSpecies,
+    const Foam::UList<Foam::mppic1D::speciesIndex>& typeId,
+    bool& stored,
+    const Foam::label p,
+    const Type value
+)
+{
+    Type& speciesValue = perSpecies[typeId[p]];
+    if (!stored && speciesValue != value)
+    {
+        if (speciesValue == 0) speciesValue = value;
+        else storePerParcel(perParcel, perSpecies, typeId, stored);
+    }
+    if (stored) perParcel[p] = value;
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::mppic1D::parcelArrays::storeNumberPerParcel()
+{
+    storePerParcel(nParticle_, speciesNumber_, typeId_, numberPerParcel_);
+}
+
+
+const float* Foam::mppic1D::parcelArrays::radii
+(
+    const label p0,
+    const label m,
+    float* buf
+) const
+{
+    if (radiusPerParcel_) return radius_.cdata() + p0;
+    for (label j = 0; j < m; ++j)
+    {
+        buf[j] = speciesRadius_[typeId_[p0 + j]];
+    }
+    return buf;
+}
+
+
+void Foam::mppic1D::parcelArrays::set
+(
+    const label p,
+    const scalar x,
+    const scalar v,
+    const scalar nParticle,
+    const float radius,
+    const label typeId
+)
+{
+    x_[p] = x;
+    v_[p] = v;
+    typeId_[p] = typeId;
+
+    setValue
+    (
+        nParticle_, speciesNumber_, typeId_, numberPerParcel_, p, nParticle
+    );
+    setValue(radius_, speciesRadius_, typeId_, radiusPerParcel_, p, radius);
+}
+
+
+void Foam::mppic1D::parcelArrays::copy(const label from, const label to)
+{
+    x_[to] = x_[from];
+    v_[to] = v_[from];
+    typeId_[to] = typeId_[from];
+    if (numberPerParcel_) nParticle_[to] = nParticle_[from];
+    if (radiusPerParcel_) radius_[to] = radius_[from];
+}
+
 
 void Foam::mppic1D::parcelArrays::setSize(const label n)
 {
+    const label n0 = size();
     x_.setSize(n);
     v_.setSize(n);
-    nParticle_.setSize(n);
-    radius_.setSize(n);
     typeId_.setSize(n);
+    for (label p = n0; p < n; ++p)
+    {
+        typeId_[p] = 0;
+    }
+    if (numberPerParcel_) nParticle_.setSize(n);
+    if (radiusPerParcel_) radius_.setSize(n);
 }
 
 
@@ -60,8 +180,8 @@ void Foam::mppic1D::parcelArrays::sort(labelList& key, const label nKeys)
             const label q = dest[p];
             std::swap(x_[p], x_[q]);
             std::swap(v_[p], v_[q]);
-            std::swap(nParticle_[p], nParticle_[q]);
-            std::swap(radius_[p], radius_[q]);
+            if (numberPerParcel_) std::swap(nParticle_[p], nParticle_[q]);
+            if (radiusPerParcel_) std::swap(radius_[p], radius_[q]);
             std::swap(typeId_[p], typeId_[q]);
             std::swap(dest[p], dest[q]);
         }
@@ -79,7 +199,9 @@ Foam::scalar Foam::mppic1D::parcelArrays::totalVolume() const
 
 Foam::scalar Foam::mppic1D::parcelArrays::totalParticles() const
 {
-    return sum(nParticle_);
+    scalar s = 0;
+    for (label p = 0; p < size(); ++p) s += nParticle(p);
+    return s;
 }
 
 

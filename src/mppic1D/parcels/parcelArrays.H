@@ -18,9 +18,16 @@ Class
 
 Description
     The computational parcels in structure-of-arrays storage: axial
-    position x, axial velocity v, number of real particles N_p per parcel,
-    particle radius r and species index. The per-step loops of the cloud
-    run over these contiguous arrays.
+    position x, axial velocity v, species index, and the number of real
+    particles N_p per parcel and particle radius r. The per-step loops of
+    the cloud run over these contiguous arrays.
+
+    N_p and r are held per species while every parcel of a species has the
+    same value, and per parcel (of every species) once a parcel's value differs from its
+    species' (set() decides, parcel by parcel: injection, restart and
+    transfer take the same path). A cloud of one radius and one nParticle
+    per species then takes 18 bytes a parcel (x, v, speciesIndex), one of
+    several nParticle per species 26, with radiusRange 30.
 
 SourceFiles
     parcelArrays.C
@@ -32,6 +39,7 @@ SourceFiles
 
 #include "DynamicField.H"
 #include "DynamicList.H"
+#include "speciesIndex.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -57,22 +65,32 @@ class parcelArrays
         //- Axial velocity [m/s]
         DynamicField<scalar> v_;
 
-        //- Real particles per parcel
+        //- Species index
+        DynamicList<speciesIndex> typeId_;
+
+        //- Real particles per parcel; empty while each species' parcels
+        //  share speciesNumber_
         DynamicField<scalar> nParticle_;
 
-        //- Particle radius [m]; single precision (7 digits are plenty for a
-        //  radius) keeps a parcel at 32 bytes
+        //- Particle radius [m], single precision (7 digits are plenty for a
+        //  radius); empty while each species' parcels share speciesRadius_
         DynamicList<float> radius_;
 
-        //- Species index
-        DynamicList<label> typeId_;
+        //- Whether nParticle_ and radius_ are held per parcel
+        bool numberPerParcel_;
+        bool radiusPerParcel_;
+
+        //- Per species: the value its parcels share (0: none set yet)
+        scalarList speciesNumber_;
+        List<float> speciesRadius_;
 
 
 public:
 
     // Constructors
 
-        parcelArrays() = default;
+        //- Construct empty, for nSpecies species
+        explicit parcelArrays(const label nSpecies);
 
 
     // Member Functions
@@ -81,16 +99,66 @@ public:
 
         scalarField& x() { return x_; }
         scalarField& v() { return v_; }
-        scalarField& nParticle() { return nParticle_; }
-        List<float>& radius() { return radius_; }
-        labelList& typeId() { return typeId_; }
         const scalarField& x() const { return x_; }
         const scalarField& v() const { return v_; }
-        const scalarField& nParticle() const { return nParticle_; }
-        const List<float>& radius() const { return radius_; }
-        const labelList& typeId() const { return typeId_; }
+        const List<speciesIndex>& typeId() const { return typeId_; }
 
-        //- Resize all arrays, keeping the first parcels
+        //- Real particles in parcel p
+        scalar nParticle(const label p) const
+        {
+            return
+                numberPerParcel_ ? nParticle_[p] : speciesNumber_[typeId_[p]];
+        }
+
+        //- Particle radius of parcel p [m], as stored
+        float radius(const label p) const
+        {
+            return
+                radiusPerParcel_ ? radius_[p] : speciesRadius_[typeId_[p]];
+        }
+
+        //- Whether nParticle and the radius are held per parcel
+        bool numberPerParcel() const { return numberPerParcel_; }
+        bool radiusPerParcel() const { return radiusPerParcel_; }
+
+        //- Bytes of storage a parcel takes
+        label bytesPerParcel() const
+        {
+            return
+                2*sizeof(scalar) + sizeof(speciesIndex)
+              + (numberPerParcel_ ? sizeof(scalar) : 0)
+              + (radiusPerParcel_ ? sizeof(float) : 0);
+        }
+
+        //- nParticle per parcel (null unless numberPerParcel)
+        const scalar* nParticleData() const
+        {
+            return numberPerParcel_ ? nParticle_.cdata() : nullptr;
+        }
+
+        //- Radii of parcels p0 .. p0 + m - 1: the stored ones, or those
+        //  of their species in buf (of at least m)
+        const float* radii(const label p0, const label m, float* buf) const;
+
+        //- Set parcel p (p < size())
+        void set
+        (
+            const label p,
+            const scalar x,
+            const scalar v,
+            const scalar nParticle,
+            const float radius,
+            const label typeId
+        );
+
+        //- Copy parcel from to parcel to
+        void copy(const label from, const label to);
+
+        //- Hold nParticle per parcel from now on
+        void storeNumberPerParcel();
+
+        //- Resize all arrays, keeping the first parcels (new parcels are
+        //  of species 0 until set)
         void setSize(const label n);
 
         //- Stable counting sort of the parcels by key (0 <= key < nKeys),
@@ -117,8 +185,8 @@ public:
 
 inline Foam::scalar Foam::mppic1D::parcelArrays::volume(const label p) const
 {
-    const scalar r = radius_[p];
-    return nParticle_[p]*(4.0/3.0*M_PI)*r*r*r;
+    const scalar r = radius(p);
+    return nParticle(p)*(4.0/3.0*M_PI)*r*r*r;
 }
 
 

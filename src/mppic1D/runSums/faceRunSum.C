@@ -36,7 +36,7 @@ void Foam::mppic1D::faceRunSum::add
 (
     const label m,
     const label* __restrict__ k,
-    const label* __restrict__ s,
+    const speciesIndex* __restrict__ s,
     const scalar* __restrict__ vol,
     const scalar* __restrict__ v
 )

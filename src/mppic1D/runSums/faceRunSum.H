@@ -33,6 +33,7 @@ SourceFiles
 #define mppic1D_faceRunSum_H
 
 #include "scalarField.H"
+#include "speciesIndex.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -83,7 +84,7 @@ public:
         (
             const label m,
             const label* k,
-            const label* s,
+            const speciesIndex* s,
             const scalar* vol,
             const scalar* v
         );

@@ -122,8 +122,8 @@ struct simdKernels
     //  whose sort key (segment nS + species) is below the last one's
     label (*descents)
     (
-        const label n, const scalar* x, const label* typeId, const label N,
-        const label nS, const scalar xc0, const scalar rdx
+        const label n, const scalar* x, const speciesIndex* typeId,
+        const label N, const label nS, const scalar xc0, const scalar rdx
     );
 
 

@@ -113,7 +113,7 @@ mppic1D_lane void moveUniformLoop
     const label m,
     scalar* __restrict__ x,
     scalar* __restrict__ v,
-    const label* __restrict__ id,
+    const speciesIndex* __restrict__ id,
     const simdKernels::column& col,
     const simdKernels::inputs& in,
     const label key,
@@ -677,7 +677,7 @@ label descents
 (
     const label n,
     const scalar* __restrict__ x,
-    const label* __restrict__ id,
+    const speciesIndex* __restrict__ id,
     const label N,
     const label nS,
     const scalar xc0,

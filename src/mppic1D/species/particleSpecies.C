@@ -18,6 +18,7 @@ License
 #include "particleSpecies.H"
 #include "checkedRead.H"
 #include "mathematicalConstants.H"
+#include "speciesIndex.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -52,6 +53,15 @@ Foam::mppic1D::particleSpecies::readAll(const dictionary& dict)
             << "Dictionary 'species' in " << dict.name()
             << " lists no species; give at least one, e.g." << nl
             << "    species { particles { radius 1e-3; } }" << nl
+            << exit(FatalIOError);
+    }
+
+    if (names.size() > maxSpecies)
+    {
+        FatalIOErrorInFunction(speciesDict)
+            << "Dictionary 'species' in " << dict.name() << " lists "
+            << names.size() << " species: at most " << maxSpecies
+            << " (a parcel's species index)" << nl
             << exit(FatalIOError);
     }
 
