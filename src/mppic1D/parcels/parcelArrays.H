@@ -23,11 +23,12 @@ Description
     the cloud run over these contiguous arrays.
 
     N_p and r are held per species while every parcel of a species has the
-    same value, and per parcel (of every species) once a parcel's value differs from its
-    species' (set() decides, parcel by parcel: injection, restart and
-    transfer take the same path). A cloud of one radius and one nParticle
-    per species then takes 18 bytes a parcel (x, v, speciesIndex), one of
-    several nParticle per species 26, with radiusRange 30.
+    same value, and per parcel (of every species) once a parcel's value
+    differs from its species' (set() decides, parcel by parcel: injection,
+    restart and transfer take the same path). A cloud of one radius and one
+    nParticle per species then takes 18 bytes a parcel (x, v,
+    speciesIndex), one of several nParticle per species 26, with
+    radiusRange 30.
 
 SourceFiles
     parcelArrays.C
