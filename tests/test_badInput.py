@@ -97,6 +97,13 @@ CASES = [
     bad("speciesNotDict", CP, [("particles { radius 1e-3; }",
                                 "particles 1e-3;")],
         scope="species", keyword="particles", text=["not a dictionary"]),
+    # one species more than a parcel's 2-byte species index holds
+    bad("tooManySpecies", CP, [("particles { radius 1e-3; }",
+                                "particles { radius 1e-3; }\n" + "".join(
+                                    "    s%d { radius 1e-3; }\n" % i
+                                    for i in range(65536)))],
+        scope="species", keyword="species", values=[65537],
+        text=["at most 65536"]),
     bad("parcelsBelowDomain", CP, [("start       0.5;", "start -0.5;")],
         scope="injection.slug", keyword="start", values=[-0.5]),
     bad("parcelsAboveDomain", CP, [("end         1.0;", "end 2;")],
