@@ -45,7 +45,9 @@ import caselib  # noqa: E402
 import numpy as np  # noqa: E402
 
 
-def timed(case, cmd, log):
+def measured(case, cmd, log):
+    """Run cmd in case under /usr/bin/time -v, its output to log; (output,
+    peak resident set [bytes], wall [s], user + system CPU [s])."""
     env = dict(os.environ, PWD=os.path.abspath(case))
     p = subprocess.run(["/usr/bin/time", "-v"] + cmd, cwd=case,
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -59,7 +61,14 @@ def timed(case, cmd, log):
     wall = re.search(r"Elapsed \(wall clock\) time.*: (\S+)", p.stderr).group(1)
     parts = [float(x) for x in wall.split(":")]
     secs = sum(x*60**i for i, x in enumerate(reversed(parts)))
-    return p.stdout, rss*1024, secs
+    cpu = sum(float(re.search(r"%s time \(seconds\): (\S+)" % k,
+                              p.stderr).group(1)) for k in ("User", "System"))
+    return p.stdout, rss*1024, secs, cpu
+
+
+def timed(case, cmd, log):
+    """(output, peak resident set [bytes], wall [s]) of cmd in case."""
+    return measured(case, cmd, log)[:3]
 
 
 def parse_timing(out):
@@ -123,20 +132,6 @@ def loop_path(out):
     return m.group(1) if m else "?"
 
 
-def cpu_seconds(case, cmd, log):
-    """User + system CPU seconds of a command (/usr/bin/time)."""
-    env = dict(os.environ, PWD=os.path.abspath(case))
-    p = subprocess.run(["/usr/bin/time", "-f", "%U %S"] + cmd, cwd=case,
-                       stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       universal_newlines=True, env=env)
-    with open(os.path.join(case, log), "w") as f:
-        f.write(p.stdout)
-    if p.returncode:
-        raise RuntimeError("%s failed:\n%s" % (cmd, p.stdout[-2000:]))
-    u, s = p.stderr.strip().split("\n")[-1].split()
-    return float(u) + float(s)
-
-
 def write_cost(n, fmt, pairs=3):
     """CPU seconds to write n parcels in fmt (ascii: 17 digits): a one-step
     restart that writes at its end minus one that does not, median of
@@ -155,7 +150,7 @@ def write_cost(n, fmt, pairs=3):
         for interval in (1, 1000):
             shutil.rmtree(later, ignore_errors=True)
             caselib.set_entries(ctrl, {"writeInterval": interval})
-            costs.append(cpu_seconds(case, ["mppicDenseFoam"], "log.write"))
+            costs.append(measured(case, ["mppicDenseFoam"], "log.write")[3])
         diffs.append(costs[0] - costs[1])
     return float(np.median(diffs)), diffs
 
