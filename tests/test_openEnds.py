@@ -1,9 +1,8 @@
 """Open column ends (issue 13; doc/scheme.md section 4.5): a gas inlet at
 the distributor and an outlet at a given pressure.
 
-- an inlet of superficial velocity 0 at the bottom, the top a wall, gives
-  the closed column of granularSedimentation bitwise (every written
-  field and parcel value);
+- (an inlet of superficial velocity 0 against the closed column, bit for
+  bit: tests/test_stability.py, run inlet0 of the stability matrix);
 - the gas mass balance stored = initial + in - out holds to round-off at
   every written time, recomputed from alphaRho.air and the cell volumes;
 - the fluidizationCurve tutorial (U = 2 U_mf) reaches the steady profile
@@ -79,49 +78,7 @@ def values(case, t, names=("alpha.particles", "alphaRho.air", "p")):
 
 
 def balance(case, t):
-    d = {}
-    path = os.path.join(case, foamio.time_dir(case, t), "uniform", "gasMassBalance")
-    with open(path) as f:
-        for line in f:
-            parts = line.strip().rstrip(";").split()
-            if len(parts) == 2:
-                try:
-                    d[parts[0]] = float(parts[1])
-                except ValueError:
-                    pass
-    return d
-
-
-def zero_inlet():
-    closed = testlib.copy_case("granularSedimentation", "openEnds_closed")
-    testlib.set_entries(os.path.join(closed, "system", "controlDict"),
-                        {"endTime": 5})
-    zero = testlib.copy_case("granularSedimentation", "openEnds_zeroInlet")
-    testlib.set_entries(os.path.join(zero, "system", "controlDict"),
-                        {"endTime": 5})
-    edit(zero, "system/blockMeshDict",
-         "    walls\n    {\n        type wall;\n        faces ((0 1 5 4) (3 7 6 2));\n    }",
-         "    bottom\n    {\n        type patch;\n        faces ((0 1 5 4));\n    }\n"
-         "    top\n    {\n        type wall;\n        faces ((3 7 6 2));\n    }")
-    edit(zero, GP, "mu              2e-2;",
-         "mu              2e-2;\ncolumnEnds\n{\n    bottom { type inlet;"
-         " superficialVelocity constant 0; }\n    top { type wall; }\n}")
-    for c in (closed, zero):
-        testlib.run(c, "blockMesh")
-        testlib.run(c, "mppicDenseFoam")
-    same, n = True, 0
-    for t in foamio.times(closed):
-        a, b = values(closed, float(t)), values(zero, float(t))
-        for k in a:
-            same = same and np.array_equal(a[k], b[k])
-            n += 1
-        pa, pb = foamio.parcels(closed, float(t)), foamio.parcels(zero, float(t))
-        for k in ("axialPosition", "U"):
-            same = same and np.array_equal(pa[k], pb[k])
-            n += 1
-    check("zeroInlet.closedColumn", same,
-          "(inlet U = 0 and the closed column: %d written arrays of %d times"
-          " equal bitwise)" % (n, len(foamio.times(closed))))
+    return foamio.uniform_entries(case, t, "gasMassBalance")
 
 
 def mass_balance(case):
@@ -249,12 +206,7 @@ def leaving():
     ok, worst, left_seen = True, 0.0, 0
     for t in foamio.times(case)[1:]:
         pt = foamio.parcels(case, float(t))
-        d = {}
-        with open(os.path.join(case, t, "uniform", "particlesLeft")) as f:
-            for line in f:
-                parts = line.strip().rstrip(";").split()
-                if len(parts) == 2 and parts[0] in ("parcels", "particles", "mass"):
-                    d[parts[0]] = float(parts[1])
+        d = foamio.uniform_entries(case, float(t), "particlesLeft")
         inside = pt.get("axialPosition", np.zeros(0)).size
         ok = ok and inside + d["parcels"] == n0
         Nin = float(pt["nParticle"].sum()) if inside else 0.0
@@ -315,7 +267,6 @@ def bad_inputs():
 
 def main():
     leaving()
-    zero_inlet()
     full = fluid_case("openEnds_fluidized")
     testlib.run(full, "mppicDenseFoam")
     mass_balance(full)

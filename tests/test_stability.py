@@ -9,7 +9,7 @@ Per run:
   stops, even cleanly; a stop with another message; a crash);
 - the invariants at every written time, tolerances as in stability.py:
   finite (no nan/inf: none is acceptable), inside (every parcel in [0, 1] m:
-  exact, the walls reflect), bounded (0 <= theta < alphaPacked, or < 1
+  exact, the walls reflect), bounded (0 <= theta < alphaPacked (1 + packingTolerance), or < 1
   without a stress model; -1e-15 allowed for the round-off of the hat
   weights), particles (the sorted nParticle lists identical at every time:
   exact, parcels carry fixed N_p), gasMass (relative drift < 1e-11: gas
@@ -126,6 +126,34 @@ def select():
     # (< 1e-4 m/s, none allowed to stray)
     take("binary_fronts_damped")
     take("tertiary_rest_damped")
+    # Open column ends (group open ends: the bed of the fluidizationCurve
+    # tutorial on its distributor). Inlet velocity 0 writes what the closed
+    # column writes, bit for bit
+    take("inlet0")
+    # just below and above U_mf, at 2 U_mf with dt 0.5 and after a sudden
+    # start at 30 s: the pressure drop across the bed is W - tau_in within
+    # 0.5% (the mixture balance of a bed at rest), the surface within one
+    # cell of the steady ODE bed; below U_mf the bed is at rest
+    take("bed0.9Umf")
+    take("bed1.1Umf")
+    take("bed_dt0.5")
+    take("bed_start")
+    # dt 1 over-packs the bed as it expands (30 s); dt 2 leaves a negative
+    # gas density in the step (not written)
+    take("bed_dt1", expect=OVERPACKED)
+    take("bed_dt2", expect=NOT_PHYSICAL)
+    # above the terminal velocity (2 v_t): the bed packs against an outlet
+    # that reflects (every parcel within its top 0.3 m), or leaves through
+    # one that does not, also switched on under a settled bed: inside + left
+    # = initial at every write, and the column empty at the end
+    take("bed2vt_reflect")
+    take("bed2vt_leave")
+    take("bed_start2vt_leave")
+    # at 5 v_t the bed is lifted as a packed plug: it over-packs at the
+    # outlet with the paper's linearised stress, and with stressIterations 3
+    # leaves completely (stability.md: at dt 5e-5 the plug stays)
+    take("bed5vt_leave_it0_dt0.001", expect=OVERPACKED)
+    take("bed5vt_leave_it3_dt0.001")
     return out
 
 

@@ -4,7 +4,7 @@ particles (problem 8: r 1 mm, rho_s 1000 kg/m3, 0.1 m3/m2) on a
 distributor under a series of steady superficial gas velocities U from 0 to
 2 U_mf.
 
-Runs tutorials/fluidizationCurve (50 cells, 2000 parcels, dt 1e-3, 120 s)
+Runs tutorials/fluidizationCurve (100 cells, 4000 parcels, dt 5e-4, 120 s)
 once per U and measures at the last written time, against the steady bed
 of the same drag [6] and stress [7] (fluidization.steady_bed, with the
 isentropic gas of the case and the inlet's superficial velocity at the
@@ -24,7 +24,9 @@ density of the bottom cell):
   (within 1 mm);
 - U_mf: the U at which theta at the distributor (the bottom cell, against
   the hat-averaged uniform theta) comes within 1% of theta_u, interpolated
-  in the measured curve, against the ODE's (within 2%).
+  in the measured curve, against the ODE's (within 2%): the ODE's theta at
+  x = 0 (root found), and the ODE bed measured as the solver is (its
+  bottom cell's hat average, interpolated between the same U).
 Writes results/fluidizationCurve.json and results/fluidizationCurve.png.
 """
 import os
@@ -168,9 +170,18 @@ def main():
     umf = umf_from_curve(US, ratio)
     umf_ode = fz.minimum_fluidization_velocity(V, R, MEDIUM, STRESS, gas=GAS,
                                                rho_in=GAS.rho(P_OUT + 800))
-    rows.append(caselib.row(P, "U_mf [m/s]", "theta(0) = 0.99 theta_u",
-                            umf_ode, None, umf))
-    print("U_mf %s ODE %.6g" % (umf, umf_ode))
+    # the same measurement of the ODE bed: its profile averaged with the
+    # bottom cell's hat weights, interpolated between the same U
+    ratio_hat = [c["theta0_ref"]/c["theta_u"] if U > 0 else 0.0
+                 for U, c in zip(US, cmps)]
+    umf_hat = umf_from_curve(US, ratio_hat)
+    rows.append(caselib.row(P, "U_mf [m/s] (vs the ODE's theta at x = 0)",
+                            "theta(0) = 0.99 theta_u", umf_ode, None, umf))
+    rows.append(caselib.row(P, "U_mf [m/s] (vs the ODE bed on the bottom "
+                            "cell, same U points)", "theta(0) = 0.99 theta_u",
+                            umf_hat, None, umf))
+    print("U_mf %s; ODE %.6g (theta at x = 0), %.6g (bottom cell's hat "
+          "average, same U points)" % (umf, umf_ode, umf_hat))
     caselib.save("fluidizationCurve", rows)
 
     import matplotlib

@@ -311,6 +311,25 @@ def profile(case, t, field="alpha.particles", axis=1):
     return x[order], v[order]
 
 
+def uniform_entries(case, t, name):
+    """Scalar entries (keyword value;) of the dictionary <time>/uniform/<name>
+    at the written time nearest t, e.g. gasMassBalance and particlesLeft of
+    open column ends; None where the run wrote no such file."""
+    path = os.path.join(case, time_dir(case, t), "uniform", name)
+    if not os.path.exists(path):
+        return None
+    out = {}
+    with open(path) as f:
+        for line in f:
+            parts = line.strip().rstrip(";").split()
+            if len(parts) == 2:
+                try:
+                    out[parts[0]] = float(parts[1])
+                except ValueError:
+                    pass
+    return out
+
+
 PARCEL_FIELDS = ("axialPosition", "d", "nParticle", "typeId", "U")
 
 

@@ -12,14 +12,19 @@ Checked for every run, at every written time (the invariants):
 
 - finite: no nan/inf anywhere in the written fields and parcel files;
 - inside: every parcel's axialPosition in [0, L];
-- bounded: 0 <= theta < alphaPacked (theta < 1 without a solids stress),
-  for alpha.particles and every alpha.<species>;
+- bounded: 0 <= theta < alphaPacked (1 + packingTolerance), the solver's
+  own stop (theta < 1 without a solids stress), for alpha.particles and
+  every alpha.<species>;
 - particles: the parcels' nParticle lists, sorted (the solver may reorder
   its parcels), identical at every time (particle number conserved
-  exactly: parcels carry fixed N_p);
+  exactly: parcels carry fixed N_p); through an outlet whose particles
+  leave, inside + left = initial (uniform/particlesLeft), the parcels
+  exactly and the particles to 1e-12;
 - gas mass: sum(alphaRho.air V) constant to 1e-11 relative (the flux
   form conserves it to round-off each step, plus the 17-digit ascii
-  rounding ~1e-16); gasPositive: eps rho_G > 0 in every cell;
+  rounding ~1e-16); with open ends stored = initial + in - out
+  (uniform/gasMassBalance) to 1e-11 of the larger of initial and in;
+  gasPositive: eps rho_G > 0 in every cell;
 
 and, where the problem has one, the analytic answer within its tolerance
 (each tolerance is explained where the check is defined).  The solver must
@@ -34,6 +39,12 @@ Outcome column: "holds" (ran to endTime, invariants true), "stops (FATAL)"
 invariant), "FAIL: ..." (crash without FOAM FATAL, nan written, parcel
 outside, theta out of range, conservation lost).  "analytic" lists each
 analytic check with ours vs reference (bold FAIL outside its tolerance).
+
+The group "open ends" runs the bed of the fluidizationCurve tutorial on a
+distributor (issue 13): inlet velocity 0 against the closed column, just
+below and above U_mf, time steps up to the largest that hold, sudden
+starts, and above the terminal velocity against an outlet whose particles
+reflect or leave.
 
 The group "damping" repeats the hard cases with collision damping
 (damped_rows, one set per entry of DAMPED): the largest time steps that hold
@@ -65,6 +76,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import dispersedSlug  # noqa: E402
 import driftflux  # noqa: E402
+import fluidizationCurve  # noqa: E402
 import foamio  # noqa: E402
 
 SCRATCH = os.path.join(ROOT, "build", "validation", "stability")
@@ -165,6 +177,28 @@ def tertiary_spec(**kw):
     return s
 
 
+U_MF = 4.338e-4     # U_mf of bed_spec's bed in the solver (fluidizationCurve)
+V_T = 0.0999        # Stokes terminal velocity of its particles [m/s]
+
+
+def bed_spec(U=8.5e-4, particles="reflect", **kw):
+    """The bed of tutorials/fluidizationCurve: problem 8's particles and
+    gas, 0.1 m3/m2 at theta 0.6 over 0-1/6 m (2000 parcels) on a
+    distributor (bottom: inlet at superficial velocity U, a Function1
+    string or a number); top: outlet at p 1e5 whose particles reflect or
+    leave; 120 s (the tutorial's time to its steady bed)."""
+    s = base_spec(
+        injection=[{"species": "particles", "nParcels": 2000, "start": 0,
+                    "end": 0.166666666666666667, "alpha": 0.6}],
+        ends={"bottom": {"type": "inlet", "superficialVelocity":
+                         U if isinstance(U, str) else "constant %.17g" % U},
+              "top": {"type": "outlet", "p": "constant 1e5",
+                      "particles": particles}},
+        endTime=120, writeInterval=30, U=U)
+    s.update(kw)
+    return s
+
+
 # ---------------------------------------------------------------------------
 # Writing the case
 # ---------------------------------------------------------------------------
@@ -220,16 +254,23 @@ def make_case(spec, root=SCRATCH):
     for f in ("fvSchemes", "fvSolution"):
         shutil.copy(os.path.join(FV_FILES, f), os.path.join(case, "system"))
     n = spec["cells"]
+    # closed column: one wall patch; open ends (spec "ends", the columnEnds
+    # entry of gasProperties): a patch at each end
+    ends = spec.get("ends")
+    patches = ("    walls { type wall; faces ((0 1 5 4) (3 7 6 2)); }"
+               if ends is None else
+               "    bottom { type patch; faces ((0 1 5 4)); }\n"
+               "    top { type patch; faces ((3 7 6 2)); }")
     write_foam(os.path.join(case, "system", "blockMeshDict"), "dictionary",
                """scale 1;
 vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 1) (1 0 1) (1 1 1) (0 1 1));
 blocks (hex (0 1 2 3 4 5 6 7) (1 %d 1) simpleGrading (1 %s 1));
 boundary
 (
-    walls { type wall; faces ((0 1 5 4) (3 7 6 2)); }
+%s
     sides { type empty; faces ((0 4 7 3) (1 2 6 5) (0 3 2 1) (4 5 6 7)); }
 );
-""" % (n, fval(spec.get("grading", 1))))
+""" % (n, fval(spec.get("grading", 1)), patches))
     functions = ""
     if spec["probe"] is not None:
         functions = """functions
@@ -265,8 +306,11 @@ boundary
     cloud.update(spec.get("cloud", {}))
     write_foam(os.path.join(case, "constant", "cloudProperties"),
                "dictionary", fdict(cloud))
+    gas = dict(spec["gas"])
+    if ends is not None:
+        gas["columnEnds"] = ends
     write_foam(os.path.join(case, "constant", "gasProperties"),
-               "dictionary", fdict(spec["gas"]))
+               "dictionary", fdict(gas))
     write_foam(os.path.join(case, "constant", "g"),
                "uniformDimensionedVectorField",
                "dimensions [0 1 -2 0 0 0 0];\nvalue (0 %s 0);\n"
@@ -325,8 +369,13 @@ def log_stats(log):
 
 
 def alpha_limit(spec):
+    """theta's bound: 1 without a solids stress; with one alphaPacked
+    (1 + packingTolerance), beyond which the solver stops (the step is not
+    written)."""
     st = spec["stress"]
-    return float(st["alphaPacked"]) if st["type"] != "none" else 1.0
+    tol = float(spec.get("cloud", {}).get("packingTolerance", 0.02))
+    return float(st["alphaPacked"])*(1 + tol) if st["type"] != "none" \
+        else 1.0
 
 
 def invariants(case, spec, times=None):
@@ -356,18 +405,30 @@ def invariants(case, spec, times=None):
     m0, dm = None, 0.0
     amin = math.inf
     species = list(spec["species"]) if len(spec["species"]) > 1 else []
+    open_ends = spec.get("ends") is not None
+    dN, left = 0.0, None
     for t in ts:
         p = foamio.parcels(case, float(t))
-        x = p["axialPosition"]
-        xmin, xmax = min(xmin, x.min()), max(xmax, x.max())
+        x = p.get("axialPosition", np.zeros(0))
+        if x.size:
+            xmin, xmax = min(xmin, x.min()), max(xmax, x.max())
         outside += int(np.sum(~((x >= 0) & (x <= L))))
         # the solver may reorder its parcels (kept sorted along the
-        # column): compare the sorted lists, i.e. the multisets of N_p
-        n = np.sort(p["nParticle"])
+        # column): compare the sorted lists, i.e. the multisets of N_p;
+        # through an outlet whose particles leave: inside + left = initial,
+        # the parcels exactly, the particles to the round-off of the sums
+        n = np.sort(p.get("nParticle", np.zeros(0)))
+        left = foamio.uniform_entries(case, float(t), "particlesLeft") \
+            if open_ends else None
         if n0 is None:
             n0 = n.copy()
-        dn = max(dn, abs(n.size - n0.size) if n.size != n0.size
-                 else int(np.sum(n != n0)))
+        if left is None:
+            dn = max(dn, abs(n.size - n0.size) if n.size != n0.size
+                     else int(np.sum(n != n0)))
+        else:
+            dn = max(dn, abs(n.size + int(left["parcels"]) - n0.size))
+            dN = max(dN, abs(n.sum() + left["particles"] - n0.sum())
+                     / n0.sum())
         for fld in ["alpha.particles"] + ["alpha." + s for s in species]:
             a = foamio.read_field(os.path.join(case, t, fld), V.size)
             thmin, thmax = min(thmin, a.min()), max(thmax, a.max())
@@ -378,20 +439,38 @@ def invariants(case, spec, times=None):
             m = float(np.sum(a*V))
             if m0 is None:
                 m0 = m
-            dm = max(dm, abs(m/m0 - 1))
+            if open_ends:
+                # stored = initial + in - out (the balance the solver
+                # writes), the stored mass summed here from the field
+                b = foamio.uniform_entries(case, float(t), "gasMassBalance")
+                dm = max(dm, abs(m - (b["initial"] + b["in"] - b["out"]))
+                         / max(b["initial"], b["in"]))
+            else:
+                dm = max(dm, abs(m/m0 - 1))
     out["inside"] = (outside == 0, "parcels in [%.6g, %.6g] m, %d outside"
                      % (xmin, xmax, outside))
     # theta >= 0 up to round-off: the hat weights of a parcel within
     # rounding of a cell centre can be 1 + 1e-16 (theta -1e-18 is written)
     out["bounded"] = (thmin >= -1e-15 and thmax < limit,
                       "theta in [%.4g, %.6g], limit %g" % (thmin, thmax, limit))
-    out["particles"] = (dn == 0, "sorted nParticle lists identical at %d times"
-                        % len(ts) if dn == 0 else "%d parcels changed" % dn)
+    if left is None:
+        out["particles"] = (dn == 0, "sorted nParticle lists identical at %d "
+                            "times" % len(ts) if dn == 0
+                            else "%d parcels changed" % dn)
+    else:
+        # 1e-12: the particles of up to 1e4 parcels summed in another order
+        out["particles"] = (dn == 0 and dN < 1e-12,
+                            "inside + left = initial at %d times: parcels "
+                            "off by %d, particles by %.1e relative (%d left)"
+                            % (len(ts), dn, dN, int(left["parcels"])))
     # 1e-11: gas continuity in flux form conserves the gas mass to
     # round-off each step (~1e-16; 1e-13 per step when it was solved to the
-    # grid residual); 1e5 steps and 17-digit ascii writing stay below 1e-11
+    # grid residual); 1e5 steps and 17-digit ascii writing stay below 1e-11.
+    # Open ends: the same of stored - (initial + in - out), relative to the
+    # larger of initial and in (the in and out sums are compensated)
     out["gasMass"] = (dm < 1e-11 if gas else True,
-                      "max |M/M0 - 1| %.2e" % dm if gas else "no gas")
+                      ("max |M - (M0 + in - out)|/max(M0, in) %.2e" if open_ends
+                       else "max |M/M0 - 1| %.2e") % dm if gas else "no gas")
     out["gasPositive"] = (amin > 0 if gas else True,
                           "min eps rho_G %.4g kg/m3" % amin if gas
                           else "no gas")
@@ -818,6 +897,81 @@ def sediment_checks(early=True, final=True, total_volume=0.1):
     return cs
 
 
+def closed_twin(case, spec):
+    """Inlet velocity 0: the same run with the wall patch of a closed
+    column instead of the open ends (run here beside it) writes the same
+    arrays, bit for bit (doc/scheme.md 4.5: a zero inlet flux is the wall's
+    row)."""
+    twin = dict(spec, name=spec["name"] + "_closedTwin", ends=None)
+    twin_case = make_case(twin, os.path.dirname(case))
+    rc, _, _ = run_solver(twin_case)
+    ts = foamio.times(case)
+    same = rc == 0 and foamio.times(twin_case) == ts
+    n = 0
+    for t in ts if same else []:
+        for fld in ("alpha.particles", "alphaRho.air", "p"):
+            a = foamio.read_field(os.path.join(case, t, fld))
+            b = foamio.read_field(os.path.join(twin_case, t, fld))
+            same = same and np.array_equal(a, b)
+            n += 1
+        pa, pb = foamio.parcels(case, float(t)), foamio.parcels(twin_case,
+                                                                  float(t))
+        for k in ("axialPosition", "U"):
+            same = same and np.array_equal(pa[k], pb[k])
+            n += 1
+    return [chk("closedColumn", 0, 0, 0, ok=bool(same))
+            | {"text": "inlet U 0 and the closed column: %d written arrays of "
+               "%d times %s" % (n, len(ts), "equal bitwise" if same
+                                else "DIFFER")}]
+
+
+def bed_balance(case, spec):
+    """A bed at rest on the distributor: the mixture momentum balance gives
+    the pressure drop across it dp = W - tau_in (fluidizationCurve.measure:
+    dp from the distributor pressure, tau_in the solver's stress on the
+    distributor); 0.5%, the tolerance of the fluidization curve (issue 13)."""
+    m = fluidizationCurve.measure(case)
+    return [chk("dp/(W-tau_in)", m["balance_err"] + 1, 1.0, 5e-3, rel=True)]
+
+
+def bed_surface(case, spec):
+    """The bed surface (theta = theta_0/2 level) against the steady ODE bed
+    of the inlet's final U, averaged with the hat weights; within one cell,
+    as the matrix's static beds (the tutorial fluidizationCurve measures
+    it against 1 mm at dt 1e-3)."""
+    m = fluidizationCurve.measure(case)
+    c = fluidizationCurve.compare(m, fluidizationCurve.reference(
+        spec.get("Ufinal", spec["U"])))
+    return [chk("surface(%gs)" % m["t"], m["surface"], c["surface_ref"],
+                cell_width_at(case, c["surface_ref"]), unit=" m")]
+
+
+def packed_at_outlet(case, spec):
+    """Above the terminal velocity against an outlet whose particles
+    reflect: the whole bed is carried up and packs against it. Every parcel
+    within the top 0.3 m: the bed's 0.1 m3/m2 at theta 0.35 or more (the
+    level at half close packing) spans at most 0.29 m."""
+    p = foamio.parcels(case, float(foamio.times(case)[-1]))
+    x0 = float(p["axialPosition"].min())
+    return [chk("xLowest", x0, 0.7, 0.0, ok=bool(x0 >= 0.7), unit=" m")
+            | {"text": "lowest parcel at %.4g m (all within the top 0.3 m: "
+               "packed against the outlet)" % x0}]
+
+
+def all_left(case, spec):
+    """Above the terminal velocity through an outlet whose particles leave:
+    the column is empty at the end, every parcel counted as left (the
+    invariant 'particles' checks inside + left = initial at every time)."""
+    t = float(foamio.times(case)[-1])
+    inside = foamio.parcels(case, t).get("axialPosition", np.zeros(0)).size
+    left = foamio.uniform_entries(case, t, "particlesLeft") or {"parcels": 0}
+    n0 = sum(j["nParcels"] for j in spec["injection"])
+    return [chk("allLeft", inside, 0, 0, ok=bool(inside == 0 and
+                                                 left["parcels"] == n0))
+            | {"text": "%d parcels inside, %d of %d left at %g s"
+               % (inside, left["parcels"], n0, t)}]
+
+
 # ---------------------------------------------------------------------------
 # The matrix
 # ---------------------------------------------------------------------------
@@ -1015,7 +1169,61 @@ def matrix():
                               species_order]))
     for tag, text, cloud in DAMPED:
         damped_rows(add, tag, text, cloud)
+    open_end_rows(add)
     return M
+
+
+def open_end_rows(add):
+    """Open column ends (issue 13): the fluidizationCurve bed (bed_spec) at
+    the inlet velocities and time steps that are hard for it."""
+    g = "open ends"
+    add(base_spec(name="inlet0", group=g, endTime=5,
+                  what="problem 8 with a distributor at inlet velocity 0 "
+                  "(top a wall), 5 s",
+                  ends={"bottom": {"type": "inlet",
+                                   "superficialVelocity": "constant 0"},
+                        "top": {"type": "wall"}},
+                  checks=[closed_twin]))
+    # just below U_mf the bed is fixed, so at rest; just above it and at
+    # 2 U_mf it is fluidized (every parcel's speed is reported by at_rest
+    # where asserted only)
+    add(bed_spec(name="bed0.9Umf", group=g, U=0.9*U_MF,
+                 what="bed at 0.9 U_mf (U %.4g m/s), 120 s" % (0.9*U_MF),
+                 checks=[bed_balance, bed_surface, at_rest]))
+    add(bed_spec(name="bed1.1Umf", group=g, U=1.1*U_MF,
+                 what="bed at 1.1 U_mf (U %.4g m/s), 120 s" % (1.1*U_MF),
+                 checks=[bed_balance, bed_surface]))
+    for dt in (0.01, 0.1, 0.5, 1.0, 2.0):
+        add(bed_spec(name="bed_dt%g" % dt, group=g, dt=dt,
+                     what="bed at 2 U_mf, dt %g, 120 s" % dt,
+                     checks=[bed_balance, bed_surface]))
+    # sudden starts: the gas switched on under a bed settled on the
+    # closed distributor (a step of a Function1 table)
+    add(bed_spec(name="bed_start", group=g,
+                 U="table ((0 0) (30 0) (30.001 8.5e-4))", Ufinal=8.5e-4,
+                 what="bed settled at U 0, U to 2 U_mf at 30 s, 120 s",
+                 checks=[bed_balance, bed_surface]))
+    add(bed_spec(name="bed_start2vt_leave", group=g, particles="leave",
+                 U="table ((0 0) (10 0) (10.001 0.2))", endTime=20,
+                 writeInterval=5,
+                 what="bed settled at U 0, U to 2 v_t at 10 s, particles "
+                 "leave, 20 s", checks=[all_left]))
+    # above the terminal velocity v_t
+    add(bed_spec(name="bed2vt_reflect", group=g, U=0.2, endTime=20,
+                 writeInterval=5,
+                 what="bed at 2 v_t (0.2 m/s), particles reflect at the "
+                 "outlet, 20 s", checks=[packed_at_outlet]))
+    add(bed_spec(name="bed2vt_leave", group=g, U=0.2, particles="leave",
+                 endTime=20, writeInterval=5,
+                 what="bed at 2 v_t, particles leave, 20 s",
+                 checks=[all_left]))
+    for it, dt in ((0, 1e-3), (3, 1e-3), (0, 5e-5)):
+        add(bed_spec(name="bed5vt_leave_it%d_dt%g" % (it, dt), group=g,
+                     U=0.5, particles="leave", endTime=10, writeInterval=0.5,
+                     dt=dt, cloud={"stressIterations": it} if it else {},
+                     what="bed at 5 v_t (0.5 m/s), particles leave, "
+                     "stressIterations %d, dt %g, 10 s" % (it, dt),
+                     checks=[all_left]))
 
 
 # Collision damping on the hard cases (the rows "<name>_<tag>"): tag,
@@ -1164,6 +1372,7 @@ def markdown(results, total_wall):
         "Generated by `validation/stability.py` (%d runs, %.0f s wall in "
         "total). Invariants checked at every written time: no nan/inf "
         "written, every parcel in [0, 1] m, 0 <= theta < alphaPacked "
+        "(1 + packingTolerance) "
         "(< 1 without a stress model), sorted nParticle lists identical (particle "
         "number exact), gas mass to 1e-11. Co: largest parcel and acoustic "
         "(gas sound speed) Courant numbers of the run, from the log."
