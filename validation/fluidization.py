@@ -593,6 +593,54 @@ def fluidization_curve(Us: Sequence[float], inventory: float, r: float, medium: 
 
 
 # --------------------------------------------------------------------------
+# Linear stability of the uniform zone
+# --------------------------------------------------------------------------
+def uniform_zone_modes(U: float, k: float, r: float, medium: Medium,
+                       stress: SolidsStress, h: float = 1e-7) -> np.ndarray:
+    """The two rates s [1/s] of a perturbation theta' exp(ikx + st)
+    of the uniform zone at superficial velocity U, in the model the solver
+    discretises: particle and fluid continuity, [5] and [2] with the drag
+    F = theta rho_s D(eps, w) w of [6] (slip w = u_G - v), the stress [7],
+    the fluid incompressible (total volume flux theta v + eps u_G = U).
+    Eliminating the pressure between the two momentum equations,
+
+        rho_s theta Dv/Dt = theta rho_G Du_G/Dt + F/eps - d tau/dx
+                            - theta (rho_s - rho_G) g;
+
+    linearised about v = 0, u_G = U/eps (F/eps = theta (rho_s - rho_G) g),
+    with v' = -s theta'/(ik theta) and u_G' = (U/eps theta' - theta v')/eps,
+    this is a quadratic in s. Re(s) < 0 for both: the uniform zone is
+    stable at that wavelength (Wallis: the stress's dynamic waves outrun
+    the kinematic ones); without a stress (G = 0) it is unstable at every
+    k. The slow root travels at the kinematic speed f'(theta) as k -> 0."""
+    th0 = uniform_theta(U, r, medium)
+    eps0 = 1.0 - th0
+    rs, rf, g = medium.rho_s, medium.rho_g, medium.g
+    u0 = U / eps0
+
+    def f(th, w):
+        e = 1.0 - th
+        return th * rs * orourke_drag(r, e, w, rf, medium) * w / e
+
+    f_th = (f(th0 + h, u0) - f(th0 - h, u0)) / (2 * h)
+    f_w = (f(th0, u0 * (1 + h)) - f(th0, u0 * (1 - h))) / (2 * h * u0)
+    ik = 1j * k
+    a1 = -1.0 / (ik * th0)             # v' = a1 s theta'
+    b0, b1 = u0 / eps0, -th0 * a1 / eps0   # u_G' = (b0 + b1 s) theta'
+    c2 = -rs * th0 * a1 + th0 * rf * b1
+    c1 = th0 * rf * (b0 + ik * u0 * b1) + f_w * (b1 - a1)
+    c0 = (th0 * rf * ik * u0 * b0 + f_w * b0 + f_th - ik * stress.slope(th0)
+          - (rs - rf) * g)
+    return np.roots([c2, c1, c0])
+
+
+def uniform_zone_growth_rate(U: float, k: float, r: float, medium: Medium,
+                             stress: SolidsStress) -> float:
+    """Largest growth rate max Re(s) [1/s] of uniform_zone_modes."""
+    return float(max(uniform_zone_modes(U, k, r, medium, stress).real))
+
+
+# --------------------------------------------------------------------------
 # Kinematic waves for a step in the inlet velocity
 # --------------------------------------------------------------------------
 def bed_flux(theta, U: float, r: float, medium: Medium):

@@ -17,7 +17,9 @@ fluidizationCurve.reference):
   five or more above the distributor where such cells exist (from 0.3 v_t
   the cells above the distributor carry a decaying odd-even ripple, the
   saw-tooth mode of doc/scheme.md 4.5 excited by the inlet: reported as
-  "distributor cells"); at 0.4 v_t the zone holds to 0.3% but is not quite
+  "distributor cells"; the model's uniform zone is linearly stable at
+  that wavelength, fluidization.uniform_zone_growth_rate, so the ripple
+  is the discretisation's); at 0.4 v_t the zone holds to 0.3% but is not quite
   still (0.6% with U rounded to 7 digits); at 0.5 and 0.6 v_t the ripple
   fills the bed and both checks fail: these rows are reported, not
   asserted (SAWTOOTH);
@@ -127,6 +129,13 @@ def main():
                                 b.W - m["tau_in"], None, m["dp"]))
         rows.append(caselib.row(P, "distributor cells: max |theta/ODE - 1|", label,
                                 None, None, c["distributor_err"]))
+        # the saw-tooth is the grid's: the model's uniform zone is stable
+        # at the cell-pair wavelength 2 dx (and at every longer one)
+        dx = m["x"][1] - m["x"][0]
+        growth = fz.uniform_zone_growth_rate(U, np.pi/dx, R, MEDIUM, STRESS)
+        rows.append(caselib.row(P, "uniform zone growth rate at k = pi/dx "
+                                "(linear stability of the model) [1/s]", label,
+                                None, None, growth))
         n_eff = fz.effective_exponent(b.theta_uniform, R, MEDIUM)
         rz = fz.rz_theta(U, vt_sn, ns["Rowe 1987"])
         rows.append(caselib.row(P, "theta, Richardson-Zaki (Rowe n %.3f; model n_eff %.3f)"

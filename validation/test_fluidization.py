@@ -258,6 +258,34 @@ def test_correlations():
           abs(vt_m / vt_sn - 1) < 0.02, f"{vt_m:.5g} vs {vt_sn:.5g}")
 
 
+def test_uniform_zone_stability():
+    """Linear stability of the uniform zone (uniform_zone_modes)."""
+    vt = fz.terminal_velocity(LR, LM)
+
+    class NoStress:
+        def slope(self, theta):
+            return 0.0
+    for frac in (0.2, 0.5):
+        U = frac * vt
+        th = fz.uniform_theta(U, LR, LM)
+        # long waves: the slow root moves at the kinematic speed f'(theta)
+        # of the drift flux (exp(ikx + st): speed -Im(s)/k), to 1e-3 at k 1/m
+        k = 1.0
+        s = fz.uniform_zone_modes(U, k, LR, LM, fz.LIQUID_BED_STRESS)
+        slow = s[np.argmin(np.abs(s))]
+        c = fz.bed_flux_derivative(th, U, LR, LM)
+        check(f"slow mode at the kinematic speed, {frac} v_t",
+              abs(-slow.imag / k / c - 1) < 1e-3, f"{-slow.imag / k:.6g} vs {c:.6g}")
+        # without a stress the uniform bed is unstable (Jackson 1963)
+        check(f"unstable without a stress, {frac} v_t",
+              fz.uniform_zone_growth_rate(U, np.pi / 0.01, LR, LM, NoStress()) > 0)
+    # the liquid bed's Ps 50 Pa holds it stable at the grid scale of its
+    # tutorial (dx 1 cm) up to 0.8 v_t
+    for frac in (0.2, 0.4, 0.6, 0.8):
+        g = fz.uniform_zone_growth_rate(frac * vt, np.pi / 0.01, LR, LM, fz.LIQUID_BED_STRESS)
+        check(f"liquid bed stable at k = pi/dx, {frac} v_t", g < 0, f"{g:.4g} 1/s")
+
+
 def test_input():
     check("steady_bed rejects U >= v_t", _raises(lambda: fz.steady_bed(0.2, V, R, P, ST)))
     check("steady_bed rejects inventory <= 0", _raises(lambda: fz.steady_bed(0.01, 0.0, R, P, ST)))
