@@ -11,7 +11,8 @@ the distributor and an outlet at a given pressure.
   within 1%, the surface within 1 mm;
 - a restart from a written time continues bitwise (every file of the
   last time, the mass balance included);
-- 2 processors against serial within 1e-10 (theta, p, a);
+- 2 processors (a manual decomposition through the bed: parcels on both)
+  against serial within 1e-10 (theta, p, a);
 - parcels blown out through an outlet whose particles leave: inside +
   left = initial, parcels exactly, particles and mass to round-off;
 - bad input stops with a FOAM FATAL IO ERROR naming gasProperties, the
@@ -168,13 +169,27 @@ def parallel():
     s = fluid_case("openEnds_serial", endTime=20, writeInterval=10)
     testlib.run(s, "mppicDenseFoam")
     p = fluid_case("openEnds_parallel", endTime=20, writeInterval=10)
+    # manual decomposition across the bed: the cells below 0.08 m (the
+    # distributor and half the bed) on processor 1, the rest (the bed's
+    # upper half and the outlet) on processor 0
+    with open(os.path.join(p, "system", "blockMeshDict")) as f:
+        n = int(re.search(r"(?m)^nCells\s+(\d+);", f.read()).group(1))
+    xc = (np.arange(n) + 0.5)/n     # blockMesh numbers the cells along y
+    with open(os.path.join(p, "constant", "cellDecomposition"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class labelList;"
+                " object cellDecomposition; }\n%d\n(\n%s\n)\n" % (
+                    xc.size, "\n".join("1" if x < 0.08 else "0" for x in xc)))
     with open(os.path.join(p, "system", "decomposeParDict"), "w") as f:
         f.write("FoamFile { version 2.0; format ascii; class dictionary;"
                 " object decomposeParDict; }\nnumberOfSubdomains 2;\n"
-                "method simple;\nsimpleCoeffs { n (1 2 1); }\n")
+                "method manual;\ncoeffs { dataFile \"cellDecomposition\"; }\n")
     testlib.run(p, "decomposePar", "-force")
     testlib.run(p, "mpirun", "--oversubscribe", "-np", "2", "mppicDenseFoam",
                 "-parallel", log="log.parallel")
+    counts = [foamio.parcels(os.path.join(p, "processor%d" % i), 20.0)
+              .get("axialPosition", np.zeros(0)).size for i in (0, 1)]
+    check("parallel.split", min(counts) > 0,
+          "(parcels on processors 0 and 1 at 20 s: %d and %d)" % tuple(counts))
     testlib.run(p, "reconstructPar")
     worst = 0.0
     for t in ("10", "20"):

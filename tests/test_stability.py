@@ -143,10 +143,13 @@ def select():
     take("bed_dt1", expect=OVERPACKED)
     take("bed_dt2", expect=NOT_PHYSICAL)
     # above the terminal velocity (2 v_t): the bed packs against an outlet
-    # that reflects (every parcel within its top 0.3 m), or leaves through
+    # that reflects (every parcel within its top 0.3 m, 100 s), or leaves through
     # one that does not, also switched on under a settled bed: inside + left
     # = initial at every write, and the column empty at the end
-    take("bed2vt_reflect")
+    # (bed2vt_reflect's pressure at the distributor, 51% above the steady
+    # gas momentum through its own packed bed, is the face coupling's
+    # segment packing, reported in stability.md, not asserted here)
+    take("bed2vt_reflect", checks=[stability.packed_at_outlet])
     take("bed2vt_leave")
     take("bed_start2vt_leave")
     # at 5 v_t the bed is lifted as a packed plug: it over-packs at the

@@ -70,12 +70,14 @@ import sys
 import time
 
 import numpy as np
+from scipy.integrate import solve_ivp
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import dispersedSlug  # noqa: E402
 import driftflux  # noqa: E402
+import fluidization as fz  # noqa: E402
 import fluidizationCurve  # noqa: E402
 import foamio  # noqa: E402
 
@@ -958,6 +960,37 @@ def packed_at_outlet(case, spec):
                "packed against the outlet)" % x0}]
 
 
+def packed_bed_pressure(case, spec):
+    """A bed packed against an outlet that reflects, the gas flowing
+    through it steadily: the outflow equals the inflow over the last
+    written interval (1%), and the pressure at the bottom cell centre is
+    the steady gas momentum eps dp/dx = -theta rho_s D(eps, u_G) u_G - eps
+    rho_G g integrated down from the outlet through the solver's own cell
+    theta (linear between the centres) at the mass flux on the outlet face;
+    5% allows for that interpolation at the bed's lower edge."""
+    ts = foamio.times(case)
+    b1 = foamio.uniform_entries(case, float(ts[-1]), "gasMassBalance")
+    b0 = foamio.uniform_entries(case, float(ts[-2]), "gasMassBalance")
+    rate_in, rate_out = b1["in"] - b0["in"], b1["out"] - b0["out"]
+    out = [chk("outflow/inflow", rate_out/rate_in, 1.0, 1e-2, rel=True)]
+    x, th = foamio.profile(case, float(ts[-1]))
+    p = foamio.read_field(os.path.join(case, ts[-1], "p"), x.size)
+    M = b1["topFlux"]
+    med, r, gas = fluidizationCurve.MEDIUM, fz.CURVE_RADIUS, fz.CURVE_GAS
+
+    def rhs(xx, y):
+        e = 1 - np.interp(xx, x, th)
+        rho = gas.rho(y[0])
+        u = M/(e*rho)
+        return [-(1 - e)*med.rho_s*fz.orourke_drag(r, e, u, rho, med)*u/e
+                - rho*med.g]
+    sol = solve_ivp(rhs, (L, x[0]), [fluidizationCurve.P_OUT], rtol=1e-10,
+                    max_step=0.2*L/x.size)
+    out.append(chk("pBottom", float(p[0]), float(sol.y[0, -1]), 5e-2,
+                   rel=True))
+    return out
+
+
 def all_left(case, spec):
     """Above the terminal velocity through an outlet whose particles leave:
     the column is empty at the end, every parcel counted as left (the
@@ -1209,10 +1242,11 @@ def open_end_rows(add):
                  what="bed settled at U 0, U to 2 v_t at 10 s, particles "
                  "leave, 20 s", checks=[all_left]))
     # above the terminal velocity v_t
-    add(bed_spec(name="bed2vt_reflect", group=g, U=0.2, endTime=20,
-                 writeInterval=5,
+    add(bed_spec(name="bed2vt_reflect", group=g, U=0.2, endTime=100,
+                 writeInterval=10,
                  what="bed at 2 v_t (0.2 m/s), particles reflect at the "
-                 "outlet, 20 s", checks=[packed_at_outlet]))
+                 "outlet, 100 s", checks=[packed_at_outlet,
+                                          packed_bed_pressure]))
     add(bed_spec(name="bed2vt_leave", group=g, U=0.2, particles="leave",
                  endTime=20, writeInterval=5,
                  what="bed at 2 v_t, particles leave, 20 s",
