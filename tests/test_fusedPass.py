@@ -15,12 +15,15 @@ two-pass scheme (sums, then move; fusedParcelPass false), case by case:
   gas mass per volume and parcel positions agree to round-off amplified over the steps (tolerance 1e-9
   relative; the terms of the face sums are grouped differently, nothing
   else differs);
-- the log names the pass each case gets, and why two passes: the tertiary
+- the log names the pass each case gets, and why the drag is per parcel
+  (the fused pass's vector kernels, sums then move): the tertiary
   mixture's Re^(2/3) drag depends on the slip velocity (monodisperse and
   distributed);
-- radii that vary within a species (radiusRange, Stokes drag): two passes,
-  identical to fusedParcelPass false to the last bit, each parcel at its
-  own Stokes terminal velocity (radius_range); one radius: fused.
+- radii that vary within a species (radiusRange, Stokes drag): the drag
+  per parcel, identical to fusedParcelPass false to the last bit, each
+  parcel at its own Stokes terminal velocity (radius_range); one radius:
+  fused. (tests/test_fusedDrag.py compares the drag per parcel with the
+  two passes on every instruction-set path.)
 """
 import filecmp
 import os
@@ -148,7 +151,8 @@ def compare(tutorial, label, edit=None, expect="fused", one_loop=None,
 
 
 def reason(sizes, expect):
-    """The tertiary mixture runs a few steps; its log says why two passes."""
+    """The tertiary mixture runs a few steps; its log says why the drag is
+    per parcel."""
     case = testlib.copy_case("tertiarySettling", "tertiary_" + sizes)
     testlib.set_selectors(os.path.join(case, "constant", "cloudProperties"),
                           {"sizes": sizes})
@@ -185,8 +189,9 @@ fusedParcelPass %s;
 def radius_range():
     """A dilute layer (theta ~ 1e-7) of radii 0.1-0.2 mm (radiusRange) in
     Stokes drag: the fused pass would take one radius per species, so the
-    solver takes two passes, as with fusedParcelPass false, and the two
-    runs are identical to the last bit. Physics: by 0.5 s (over 1000
+    solver evaluates the drag per parcel in the vector kernels, whose
+    operations are those of fusedParcelPass false: the two runs are
+    identical to the last bit. Physics: by 0.5 s (over 1000
     relaxation times 1/D) each parcel falls at its own Stokes terminal
     velocity g (1 - rho_G/rho_s)/D, D = 9 mu/(2 rho_s r^2) with its own r,
     so the speeds span a factor 4. The scheme's steady state [35] is that
@@ -211,8 +216,8 @@ def radius_range():
         testlib.run(case, "blockMesh")
         rc, out = testlib.run(case, "mppicDenseFoam")
         cases[label] = case
-        want = {"spread": "two passes (sums, then move): radii vary within"
-                          " a species",
+        want = {"spread": "fused kernels, drag per parcel (radii vary"
+                          " within a species",
                 "spreadTwo": "two passes (sums, then move): fusedParcelPass"
                              " false",
                 "oneRadius": "fused (one pass a step"}[label]
@@ -259,10 +264,10 @@ def main():
     compare("granularSedimentation", "twoSets", edit=two_sets,
             expect="fused (one pass a step; drag per species and cell, "
                    "nParticle per parcel")
-    reason("monodisperse", "two passes (sums, then move): the drag depends"
-           " on the slip velocity")
-    reason("distributed", "two passes (sums, then move): the drag depends"
-           " on the slip velocity")
+    reason("monodisperse", "fused kernels, drag per parcel (the drag"
+           " depends on the slip velocity")
+    reason("distributed", "fused kernels, drag per parcel (the drag"
+           " depends on the slip velocity")
     radius_range()
     testlib.finish()
 

@@ -164,7 +164,8 @@ def main():
     check("parallel.restart", same,
           "(processor fields and parcels at 10 s of 0-5-10 s equal 0-10 s)")
 
-    # 5. nParticle per parcel (the fused pass), and radius too (two passes),
+    # 5. nParticle per parcel (the fused pass), and radius too (the drag per
+    # parcel in the vector kernels),
     # with parcels moving between processors
     for tag, extra in (("number", ""),
                        ("radius", "radiusRange (8e-4 1.2e-3); ")):

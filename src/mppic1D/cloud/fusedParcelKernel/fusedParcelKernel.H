@@ -176,6 +176,12 @@ public:
 
     // Member Functions
 
+        //- The constants of the column (rdx 0: graded)
+        const uniformColumn& uniform() const
+        {
+            return uniform_;
+        }
+
         //- nextCode of a chunk from kNext and the species
         static label chunkCode
         (

@@ -74,6 +74,7 @@ Foam::mppic1D::parcelCloud::parcelCloud
     padEps_(column.nCells() + 2, Zero),
     volumeDBV_(column.nCells() + 1, Zero),
     fused_(false),
+    perParcelDrag_(false),
     perParcelNumber_(false),
     nextSumsValid_(false),
     nextSumsDt_(0),
@@ -201,6 +202,7 @@ void Foam::mppic1D::parcelCloud::selectParcelPass()
 {
     const label nS = species_.size();
     fused_ = false;
+    perParcelDrag_ = false;
     perParcelNumber_ = false;
     nextSumsValid_ = false;
     chunkCodesValid_ = false;
@@ -256,13 +258,28 @@ void Foam::mppic1D::parcelCloud::selectParcelPass()
     }
 
     const bool cellwise = !drag_->active() || drag_->cellwise();
+    const bool lawForm = !drag_->active() || drag_->law().available;
     fused_ = fusedRequested_ && cellwise && oneRadius && !leaving_;
+    perParcelDrag_ =
+        fusedRequested_ && !fused_ && !leaving_ && lawForm
+     && column_.uniform();
+
+    // Why the drag is not per species and cell
+    const char* perParcelWhy =
+        !cellwise
+      ? "the drag depends on the slip velocity"
+      : "radii vary within a species";
 
     Info<< "Parcel pass: ";
     if (fused_)
     {
         Info<< "fused (one pass a step; drag per species and cell"
             << (perParcelNumber_ ? ", nParticle per parcel" : "") << ")";
+    }
+    else if (perParcelDrag_)
+    {
+        Info<< "fused kernels, drag per parcel (" << perParcelWhy
+            << ": sums, then move, each a vector loop a chunk)";
     }
     else
     {
@@ -271,17 +288,17 @@ void Foam::mppic1D::parcelCloud::selectParcelPass()
         {
             Info<< ": fusedParcelPass false";
         }
-        else if (!cellwise)
-        {
-            Info<< ": the drag depends on the slip velocity";
-        }
         else if (leaving_)
         {
             Info<< ": parcels leave through an outlet";
         }
+        else if (!lawForm)
+        {
+            Info<< ": the drag model has no per-parcel form for the kernels";
+        }
         else
         {
-            Info<< ": radii vary within a species";
+            Info<< ": " << perParcelWhy << " on a graded column";
         }
     }
     Info<< nl;
@@ -377,6 +394,10 @@ void Foam::mppic1D::parcelCloud::move
     if (fused_)
     {
         fusedPass(dt, &forcing);
+    }
+    else if (perParcelDrag_)
+    {
+        draggedMove(gas, dt, forcing);
     }
     else
     {

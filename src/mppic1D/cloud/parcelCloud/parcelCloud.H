@@ -43,6 +43,10 @@ Description
     pass a step, fusedParcelPass): where D depends on the species and the
     cell only and each species has one radius, the move of step n also
     sums the parcels at the x~ of step n + 1 (doc/scheme.md section 6.2).
+    Where D depends on the slip velocity or the radii vary within a
+    species, D at the next x~ takes the theta^{n+1} and rho_G^{n+1} of all
+    parcels: the fused pass's kernels then evaluate the drag per parcel in
+    two passes, the sums and the move, each a vector loop a chunk.
 
 Usage
     constant/cloudProperties: the keywords of mppicColumn.H that describe
@@ -175,6 +179,14 @@ private:
             //- True when the step makes one pass over the parcels
             bool fused_;
 
+            //- True when the parcel stages take the vector kernels with
+            //  the drag per parcel (simdKernels::provisional and
+            //  moveDragged): the drag depends on the slip velocity, or the
+            //  radii vary within a species, on a uniform column. Two
+            //  passes a step, sums then move: D at the next x~ takes
+            //  theta^{n+1} [33] and rho_G^{n+1} [31] of all parcels
+            bool perParcelDrag_;
+
             //- True when nParticle is read per parcel (it varies within
             //  a species; parcelArrays then holds it per parcel on every
             //  processor); otherwise speciesVolume_ holds each parcel's
@@ -273,6 +285,14 @@ private:
 
             //- Final parcel update into padTheta_ (theta^{n+1})
             void twoPassMove
+            (
+                const columnGas& gas,
+                const scalar dt,
+                const parcelForcing& forcing
+            );
+
+            //- twoPassMove in the vector kernels (perParcelDrag_)
+            void draggedMove
             (
                 const columnGas& gas,
                 const scalar dt,

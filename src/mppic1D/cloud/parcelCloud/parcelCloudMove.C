@@ -25,6 +25,8 @@ Description
 
 #include "parcelCloud.H"
 #include "thetaRunSum.H"
+#include "simdKernels.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -154,6 +156,62 @@ void Foam::mppic1D::parcelCloud::twoPassMove
         leftParticles_ += left.y();
         leftMass_ += left.z();
     }
+}
+
+
+void Foam::mppic1D::parcelCloud::draggedMove
+(
+    const columnGas& gas,
+    const scalar dt,
+    const parcelForcing& forcing
+)
+{
+    const label n = parcels_.size();
+    scalar* x = parcels_.x().data();
+    scalar* v = parcels_.v().data();
+    const bool interp = forcing.interpolated;
+    const simdKernels& kernels = simdKernels::active();
+    const fusedParcelKernel kernel(column_);
+    const simdKernels::draggedMove in
+    {
+        forcing.acc.cdata(),
+        interp ? forcing.accLo.cdata() : nullptr,
+        interp ? forcing.accHi.cdata() : nullptr,
+        forcing.uGas.cdata(), dt, restitution_, drag_->active()
+    };
+
+    padTheta_ = 0;
+    thetaRunSum thetaNew(padTheta_);
+    label seg[chunkSize], kNew[chunkSize];
+    scalar w[chunkSize], D[chunkSize], wNew[chunkSize], vol[chunkSize];
+    float r[chunkSize];
+    scalar vMax[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+
+    for (label p0 = 0; p0 < n; p0 += chunkSize)
+    {
+        // Segment and drag of x~ again, as the sums had them
+        const label m = min(label(chunkSize), n - p0);
+        provisionalChunk
+        (
+            gas, m, x + p0, v + p0, parcels_.radii(p0, m, r), dt, seg, w, D
+        );
+        kernels.moveDragged
+        (
+            kernel.uniform(), m, x + p0, v + p0, seg, w, D, in, kNew, wNew,
+            vMax
+        );
+
+        // theta^{n+1} [23] for the next step
+        for (label j = 0; j < m; ++j)
+        {
+            vol[j] = parcels_.volume(p0 + j);
+        }
+        thetaNew.add(m, kNew, wNew, vol);
+    }
+    thetaNew.finish();
+
+    maxParcelSpeed_ =
+        returnReduce(*std::max_element(vMax, vMax + 8), maxOp<scalar>());
 }
 
 

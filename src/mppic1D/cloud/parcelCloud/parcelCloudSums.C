@@ -29,6 +29,7 @@ Description
 
 #include "parcelCloud.H"
 #include "processorSums.H"
+#include "simdKernels.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -45,9 +46,25 @@ void Foam::mppic1D::parcelCloud::provisionalChunk
     scalar* D
 ) const
 {
+    const bool drag = drag_->active();
+
+    // The drag per parcel in the vector kernels
+    if (perParcelDrag_)
+    {
+        const simdKernels::dragInputs in
+        {
+            drag ? drag_->law() : dragLaw{false, 0, false, nullptr, nullptr, 0},
+            drag, gas.rhoGPadded().cdata(), gas.uFace().cdata(), dt
+        };
+        simdKernels::active().provisional
+        (
+            fusedParcelKernel(column_).uniform(), m, x, v, r, in, k, w, D
+        );
+        return;
+    }
+
     const scalarField& rhoGPadded = gas.rhoGPadded();
     const scalarField& uFace = gas.uFace();
-    const bool drag = drag_->active();
     const bool slip = drag_->needsSlip();
     scalar uRel[chunkSize], rhoG[chunkSize];
     label epsCell[chunkSize];

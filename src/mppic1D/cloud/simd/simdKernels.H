@@ -47,6 +47,7 @@ SourceFiles
 #define mppic1D_simdKernels_H
 
 #include "fusedParcelKernel.H"
+#include "dragLaw.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -65,6 +66,33 @@ struct simdKernels
     typedef fusedParcelKernel::inputs inputs;
     typedef fusedParcelKernel::outputs outputs;
     typedef fusedParcelKernel::laneSums laneSums;
+
+    //- The drag per parcel at x~ (provisional): the model's law, with
+    //  the gas state at n [31], [32] (padded rho_G, face u_G) and the time
+    //  step; drag false: no drag (D is not formed)
+    struct dragInputs
+    {
+        dragLaw law;
+        bool drag;
+        const scalar* rhoG;
+        const scalar* uFace;
+        scalar dt;
+    };
+
+    //- The parcel update [35], [19] of parcels whose x~ segment, weight
+    //  and D are given (moveDragged): the non-drag acceleration and u~_G
+    //  per segment, the stress acceleration's change towards the lower and
+    //  upper segment (null: not interpolated), the time step and the wall
+    //  restitution
+    struct draggedMove
+    {
+        const scalar* acc;
+        const scalar* accLo;
+        const scalar* accHi;
+        const scalar* uGas;
+        scalar dt, e;
+        bool drag;
+    };
 
     //- Name of the path (MPPIC_SIMD) and scalars a register
     const char* name;
@@ -116,6 +144,25 @@ struct simdKernels
     (
         const label m, const scalar* vol, const scalar* v,
         scalar lanes[4][8]
+    );
+
+    //- On a uniform column, the segment k and upper weight w of the x~
+    //  [24] of m parcels (x, v, radius r as stored) and their D [6],
+    //  [31]-[33] from the drag law (the drag per parcel)
+    void (*provisional)
+    (
+        const column&, const label m, const scalar* x, const scalar* v,
+        const float* r, const dragInputs&, label* k, scalar* w, scalar* D
+    );
+
+    //- On a uniform column, [35] with the D of x~ (segment k, weight w)
+    //  and [19] of m parcels, reflected at the walls; the segment and
+    //  weight of x^{n+1} and the largest |v^{n+1}| so far in eight lanes
+    void (*moveDragged)
+    (
+        const column&, const label m, scalar* x, scalar* v, const label* k,
+        const scalar* w, const scalar* D, const draggedMove&, label* kNew,
+        scalar* wNew, scalar* vMax
     );
 
     //- mppicColumn::sorted on a uniform column: the number of parcels

@@ -522,6 +522,306 @@ void moveInLanes
 }
 
 
+// The range kMin .. kMax of m segments
+mppic1D_lane void segmentRange
+(
+    const label m,
+    const label* __restrict__ k,
+    label& kMin,
+    label& kMax
+)
+{
+    label lo = k[0], hi = k[0];
+    for (label j = 0; j < m; ++j)
+    {
+        lo = k[j] < lo ? k[j] : lo;
+        hi = k[j] > hi ? k[j] : hi;
+    }
+    kMin = lo;
+    kMax = hi;
+}
+
+
+// The table entry t[k] of a parcel in segment k, k in kMin .. kMin + 2: in
+// a chunk of a few segments (the parcels are sorted) selected from the
+// entries t0, t1, t2 of kMin, kMin + 1, kMin + 2 (vectorised, no gather);
+// otherwise read (Few false)
+template<bool Few>
+mppic1D_lane scalar entry
+(
+    const scalar* __restrict__ t,
+    const label k,
+    const label kMin,
+    const scalar t0,
+    const scalar t1,
+    const scalar t2
+)
+{
+    return Few ? (k == kMin ? t0 : (k == kMin + 1 ? t1 : t2)) : t[k];
+}
+
+
+// D [6] of a parcel of the drag law: D_s of its radius, the factors of its
+// upwind cell e [33], and for the Re term [31] the S-weighted rho_G of
+// its segment's cells (lower, upper; weight w) and [32] u_G of the segment
+// (the order of the drag models' operations; Re^(2/3) from
+// dragLaw::twoThirdsPower)
+template<bool PerRadius, bool Reynolds>
+mppic1D_lane scalar lawD
+(
+    const dragLaw& law,
+    const float r,
+    const scalar v,
+    const scalar w,
+    const scalar f1,
+    const scalar f2,
+    const scalar rhoLo,
+    const scalar rhoHi,
+    const scalar uG
+)
+{
+    const scalar Ds = PerRadius ? dragLaw::stokesRate(law.c, r) : law.c;
+    if (!Reynolds)
+    {
+        return Ds*f1;
+    }
+    const scalar rhoG = (1 - w)*rhoLo + w*rhoHi;
+    const scalar du = uG - v;
+    const scalar Re = law.cRe*rhoG*std::fabs(du)*r;
+    return dragLaw::rate(Ds, f1, f2, dragLaw::twoThirdsPower(Re));
+}
+
+
+// D of m parcels of segments k, weights w (x~) whose segments lie in
+// kMin .. kMin + 1 (Few) or anywhere
+template<bool Few, bool PerRadius, bool Reynolds>
+mppic1D_lane void lawLoop
+(
+    const label m,
+    const scalar* __restrict__ v,
+    const float* __restrict__ r,
+    const label* __restrict__ k,
+    const scalar* __restrict__ w,
+    const label kMin,
+    const label N,
+    const simdKernels::dragInputs& in,
+    scalar* __restrict__ D
+)
+{
+    const dragLaw law = in.law;
+    const scalar* __restrict__ f1 = law.f1;
+    const scalar* __restrict__ f2 = Reynolds ? law.f2 : law.f1;
+    const scalar* __restrict__ rhoG = in.rhoG;
+    const scalar* __restrict__ uFace = in.uFace;
+
+    // The entries of cells kMin .. kMin + 2 (padded: N + 2 of them) and
+    // of faces kMin, kMin + 1 (N + 1)
+    const label c1 = kMin + 1 < N + 1 ? kMin + 1 : N + 1;
+    const label c2 = kMin + 2 < N + 1 ? kMin + 2 : N + 1;
+    const label u1 = kMin + 1 < N ? kMin + 1 : N;
+    const scalar f10 = f1 ? f1[kMin] : 1, f11 = f1 ? f1[c1] : 1;
+    const scalar f12 = f1 ? f1[c2] : 1;
+    const scalar f20 = Reynolds ? f2[kMin] : 0, f21 = Reynolds ? f2[c1] : 0;
+    const scalar f22 = Reynolds ? f2[c2] : 0;
+    const scalar r0 = Reynolds ? rhoG[kMin] : 0, r1 = Reynolds ? rhoG[c1] : 0;
+    const scalar r2 = Reynolds ? rhoG[c2] : 0;
+    const scalar g0 = Reynolds ? uFace[kMin] : 0, g1 = Reynolds ? uFace[u1] : 0;
+
+    // The entries of each parcel, then D (two loops: one would not
+    // vectorise)
+    const label nMax = fusedParcelKernel::maxChunk;
+    scalar F1[nMax], F2[nMax], rLo[nMax], rHi[nMax], uG[nMax];
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        const label kj = k[j];
+        const label e = v[j] > 0 ? kj + 1 : kj;
+        const bool hi = kj != kMin;
+        F1[j] = f1 ? entry<Few>(f1, e, kMin, f10, f11, f12) : 1;
+        F2[j] = Reynolds ? entry<Few>(f2, e, kMin, f20, f21, f22) : 0;
+        rLo[j] = !Reynolds ? 0 : Few ? (hi ? r1 : r0) : rhoG[kj];
+        rHi[j] = !Reynolds ? 0 : Few ? (hi ? r2 : r1) : rhoG[kj + 1];
+        uG[j] = !Reynolds ? 0 : Few ? (hi ? g1 : g0) : uFace[kj];
+    }
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        D[j] =
+            lawD<PerRadius, Reynolds>
+            (
+                law, r[j], v[j], w[j], F1[j], F2[j], rLo[j], rHi[j], uG[j]
+            );
+    }
+}
+
+
+// The drag per parcel at x~: segment and weight of x~ [24] (reflected at
+// the walls, as parcelCloud::provisionalChunk), then D of the drag law
+// with the gas state at n
+template<bool PerRadius, bool Reynolds>
+mppic1D_lane void provisionalLoop
+(
+    const label m,
+    const scalar* __restrict__ v,
+    const float* __restrict__ r,
+    const simdKernels::column& col,
+    const simdKernels::dragInputs& in,
+    const label* __restrict__ k,
+    const scalar* __restrict__ w,
+    scalar* __restrict__ D
+)
+{
+    label kMin, kMax;
+    segmentRange(m, k, kMin, kMax);
+    if (kMax - kMin <= 1)
+    {
+        lawLoop<true, PerRadius, Reynolds>(m, v, r, k, w, kMin, col.N, in, D);
+    }
+    else
+    {
+        lawLoop<false, PerRadius, Reynolds>(m, v, r, k, w, kMin, col.N, in, D);
+    }
+}
+
+
+void provisional
+(
+    const simdKernels::column& col,
+    const label m,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const float* __restrict__ r,
+    const simdKernels::dragInputs& in,
+    label* __restrict__ k,
+    scalar* __restrict__ w,
+    scalar* __restrict__ D
+)
+{
+    locateUniform<true>(m, x, v, col, in.dt, k, w);
+    if (!in.drag || m == 0)
+    {
+        return;
+    }
+
+    #define callProvisionalLoop(PerRadius, Re)                                \
+        provisionalLoop<PerRadius, Re>(m, v, r, col, in, k, w, D)
+
+    if (in.law.f2) callProvisionalLoop(true, true);
+    else if (in.law.perRadius) callProvisionalLoop(true, false);
+    else callProvisionalLoop(false, false);
+
+    #undef callProvisionalLoop
+}
+
+
+// [35] with the D of x~ and [19], as parcelCloud::twoPassMove: the stress
+// acceleration interpolated within the segment where asked, [35] coded
+// with 1/(1 + dt D) and dt D/(1 + dt D) (D = 1e20 stays finite), and the
+// reflection at the walls; the segments k of x~ in kMin .. kMin + 1 (Few)
+// or anywhere
+template<bool Few, bool Drag, bool Interpolate>
+mppic1D_lane void moveDraggedLoop
+(
+    const label m,
+    scalar* __restrict__ x,
+    scalar* __restrict__ v,
+    const label* __restrict__ k,
+    const scalar* __restrict__ w,
+    const scalar* __restrict__ D,
+    const label kMin,
+    const simdKernels::column& col,
+    const simdKernels::draggedMove& in
+)
+{
+    const scalar lo = col.lo, hi = col.hi;
+    const scalar dt = in.dt, me = -in.e;
+    const scalar* __restrict__ acc = in.acc;
+    const scalar* __restrict__ accLo = Interpolate ? in.accLo : in.acc;
+    const scalar* __restrict__ accHi = Interpolate ? in.accHi : in.acc;
+    const scalar* __restrict__ uGas = in.uGas;
+
+    // The entries of segments kMin, kMin + 1 (N + 1 of them)
+    const label k1 = kMin + 1 < col.N ? kMin + 1 : col.N;
+    const scalar a0 = acc[kMin], a1 = acc[k1];
+    const scalar l0 = accLo[kMin], l1 = accLo[k1];
+    const scalar h0 = accHi[kMin], h1 = accHi[k1];
+    const scalar u0 = uGas[kMin], u1 = uGas[k1];
+
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        const label kj = k[j];
+        scalar ak = entry<Few>(acc, kj, kMin, a0, a1, a1);
+        if (Interpolate)
+        {
+            const scalar wj = w[j];
+            ak +=
+                wj < 0.5
+              ? (0.5 - wj)*entry<Few>(accLo, kj, kMin, l0, l1, l1)
+              : (wj - 0.5)*entry<Few>(accHi, kj, kMin, h0, h1, h1);
+        }
+        scalar vn;
+        if (Drag)
+        {
+            const scalar dtD = dt*D[j];
+            const scalar b = 1/(1 + dtD);
+            vn = b*(v[j] + dt*ak) + dtD*b*entry<Few>(uGas, kj, kMin, u0, u1, u1);
+        }
+        else
+        {
+            vn = v[j] + dt*ak;
+        }
+        scalar xn = advanced(x[j], vn, dt);
+        reflectMoved(me, lo, hi, xn, vn);
+        x[j] = xn;
+        v[j] = vn;
+    }
+}
+
+
+void moveDragged
+(
+    const simdKernels::column& col,
+    const label m,
+    scalar* __restrict__ x,
+    scalar* __restrict__ v,
+    const label* __restrict__ k,
+    const scalar* __restrict__ w,
+    const scalar* __restrict__ D,
+    const simdKernels::draggedMove& in,
+    label* __restrict__ kNew,
+    scalar* __restrict__ wNew,
+    scalar* __restrict__ vMax
+)
+{
+    if (m == 0)
+    {
+        return;
+    }
+    label kMin, kMax;
+    segmentRange(m, k, kMin, kMax);
+    const bool few = kMax - kMin <= 1;
+
+    #define callMoveDraggedLoop(Few, Drag, Interp)                           \
+        moveDraggedLoop<Few, Drag, Interp>(m, x, v, k, w, D, kMin, col, in)
+    #define callMoveDraggedFew(Drag, Interp)                                 \
+        if (few) callMoveDraggedLoop(true, Drag, Interp);                    \
+        else callMoveDraggedLoop(false, Drag, Interp);
+
+    if (in.drag && in.accLo) { callMoveDraggedFew(true, true) }
+    else if (in.drag) { callMoveDraggedFew(true, false) }
+    else if (in.accLo) { callMoveDraggedFew(false, true) }
+    else { callMoveDraggedFew(false, false) }
+
+    #undef callMoveDraggedFew
+    #undef callMoveDraggedLoop
+
+    // Segment and weight of x^{n+1}, the largest speed
+    locateUniform<false>(m, x, v, col, in.dt, kNew, wNew);
+    largestSpeed(m, v, vMax);
+}
+
+
 // thetaRunSum: lanes of a chunk in segments kMin, kMin + 1 (one volume)
 void thetaSegments
 (
@@ -712,7 +1012,8 @@ label descents
 const Foam::mppic1D::simdKernels Foam::mppic1D::mppic1D_simdTable
 {
     mppic1D_simdName, mppic1D_simdWidth, moveUniform, moveInLanes,
-    thetaSegments, thetaVolumes, faceSegments, faceVolumes, descents
+    thetaSegments, thetaVolumes, faceSegments, faceVolumes, provisional,
+    moveDragged, descents
 };
 
 

@@ -67,6 +67,16 @@ void Foam::mppic1D::dragModels::ORourke::correct(const scalarField& eps)
 }
 
 
+Foam::mppic1D::dragLaw Foam::mppic1D::dragModels::ORourke::law() const
+{
+    return
+    {
+        true, 4.5*muG_/rhoS_, true, f1_.cdata(),
+        ReynoldsTerm_ ? f2_.cdata() : nullptr, 2/muG_
+    };
+}
+
+
 void Foam::mppic1D::dragModels::ORourke::D
 (
     const label n,
@@ -86,15 +96,18 @@ void Foam::mppic1D::dragModels::ORourke::D
         {
             const scalar Re = cRe*rhoG[i]*slip[i]*r[i];
             D[i] =
-                c/(r[i]*r[i])
-               *(f1_[epsCell[i]] + std::cbrt(Re*Re)*f2_[epsCell[i]]);
+                dragLaw::rate
+                (
+                    dragLaw::stokesRate(c, r[i]), f1_[epsCell[i]],
+                    f2_[epsCell[i]], std::cbrt(Re*Re)
+                );
         }
     }
     else
     {
         for (label i = 0; i < n; ++i)
         {
-            D[i] = c/(r[i]*r[i])*f1_[epsCell[i]];
+            D[i] = dragLaw::stokesRate(c, r[i])*f1_[epsCell[i]];
         }
     }
 }

@@ -112,6 +112,8 @@ public:
 
         virtual void correct(const scalarField& eps);
 
+        virtual dragLaw law() const;
+
         virtual void D
         (
             const label n,

@@ -63,7 +63,7 @@ void Foam::mppic1D::dragModels::Stokes::D
     const scalar c = 4.5*muG_/rhoS_;
     for (label i = 0; i < n; ++i)
     {
-        D[i] = c/(r[i]*r[i]);
+        D[i] = dragLaw::stokesRate(c, r[i]);
     }
 }
 

@@ -74,6 +74,11 @@ public:
 
     // Member Functions
 
+        virtual dragLaw law() const
+        {
+            return {true, 4.5*muG_/rhoS_, true, nullptr, nullptr, 0};
+        }
+
         virtual void D
         (
             const label n,

@@ -80,6 +80,11 @@ public:
 
     // Member Functions
 
+        virtual dragLaw law() const
+        {
+            return {true, D_, false, nullptr, nullptr, 0};
+        }
+
         virtual void D
         (
             const label n,

@@ -45,6 +45,7 @@ SourceFiles
 #include "autoPtr.H"
 #include "UList.H"
 #include "scalarField.H"
+#include "dragLaw.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -141,6 +142,14 @@ public:
         //  functions of eps are evaluated per cell, not per parcel
         virtual void correct(const scalarField& eps)
         {}
+
+        //- D in the form of dragLaw, which the vector kernels of the
+        //  parcel pass evaluate per parcel (valid after correct); a model
+        //  without that form returns available false
+        virtual dragLaw law() const
+        {
+            return {false, 0, false, nullptr, nullptr, 0};
+        }
 
         //- Drag function of n parcels: radius r, slip |u_G - v|, gas density
         //  rhoG at the parcel, and the cell whose void fraction applies

@@ -1,0 +1,147 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | mppicDenseFoam: 1D MP-PIC for dense
+     \\/     M anipulation  | particulate flows (Andrews & O'Rourke 1996)
+-------------------------------------------------------------------------------
+License
+    This file is part of mppicDenseFoam, built on OpenFOAM.
+
+    mppicDenseFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::mppic1D::dragLaw
+
+Description
+    The drag function [6] of a parcel in the one form that the drag models
+    (dragModel::D) and the vector kernels of the parcel pass
+    (simdKernels::provisional) both evaluate:
+    \f[
+        D = D_s (f_{1,e} + f_{2,e} Re^{2/3}), \quad
+        D_s = c/r^2 \textrm{ (or } c\textrm{)}, \quad
+        Re = c_{Re} \rho_G |u_G - v| r
+    \f]
+    with per padded cell factors f1, f2 of the upwind cell e [33] (the
+    void-fraction terms eps^-n1 and eps^-n2/6 of ORourke) and r the radius
+    as stored (single precision; r^2 in single precision too, as the
+    models have always formed it).
+
+    Re^(2/3): the models take std::cbrt(Re^2); the kernels twoThirdsPower,
+    a fixed number of Newton steps without a library call or a division,
+    which vectorises on every instruction set and gives the same bits on
+    each (elementwise IEEE operations only), within 1e-15 relative of
+    std::cbrt(Re^2).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef mppic1D_dragLaw_H
+#define mppic1D_dragLaw_H
+
+#include "scalar.H"
+#include "label.H"
+#include <cstdint>
+#include <cstring>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#define mppic1D_dragInline __attribute__((always_inline)) inline
+
+namespace Foam
+{
+namespace mppic1D
+{
+
+/*---------------------------------------------------------------------------*\
+                           Struct dragLaw Declaration
+\*---------------------------------------------------------------------------*/
+
+struct dragLaw
+{
+    //- False when the model has no such form (the cloud then evaluates
+    //  dragModel::D in the two passes)
+    bool available;
+
+    //- D_s = c/r^2 (perRadius) or c
+    scalar c;
+    bool perRadius;
+
+    //- Per padded cell: factor of D_s (null: 1) and of D_s Re^(2/3)
+    //  (null: no Re term); valid after dragModel::correct
+    const scalar* f1;
+    const scalar* f2;
+
+    //- Re = cRe rho_G |u_G - v| r
+    scalar cRe;
+
+
+    // Member Functions
+
+        //- D_s = c/r^2, r^2 in single precision as the radius is stored
+        mppic1D_dragInline static scalar stokesRate
+        (
+            const scalar c,
+            const float r
+        )
+        {
+            return c/(r*r);
+        }
+
+        //- D = D_s (f1 + Re^(2/3) f2)
+        mppic1D_dragInline static scalar rate
+        (
+            const scalar Ds,
+            const scalar f1,
+            const scalar f2,
+            const scalar Re23
+        )
+        {
+            return Ds*(f1 + Re23*f2);
+        }
+
+        //- Re^(2/3) of Re >= +0 (finite) as Re z, z = Re^(-1/3) from the
+        //  bits of Re (bits(z) = K - bits(Re)/3, in doubles: exact
+        //  integers below 2^52) and four Newton steps z (4 - Re z^3)/3,
+        //  which take the guess's 3.5% to round-off (2e-16). Re below
+        //  1e-300 takes the z of 1e-300 (its term is below 1e-200 of D_s)
+        mppic1D_dragInline static scalar twoThirdsPower(const scalar Re)
+        {
+            const scalar two52 = 4503599627370496.0;
+            // Re >= +0: its bits order as its values; below those of
+            // 1e-300 they are taken as 1e-300
+            const uint64_t iMin = 0x01a56e1fc2f8f359ULL;
+            uint64_t i;
+            std::memcpy(&i, &Re, sizeof(i));
+            i = i < iMin ? iMin : i;
+            scalar R;
+            std::memcpy(&R, &i, sizeof(R));
+            uint64_t nb = (i >> 12) | 0x4330000000000000ULL;
+            scalar n;
+            std::memcpy(&n, &nb, sizeof(n));
+            n -= two52;
+            const scalar q = (scalar(0x553ef0ff289ddULL) - n*(1.0/3.0)) + two52;
+            uint64_t zb;
+            std::memcpy(&zb, &q, sizeof(zb));
+            zb = (zb & 0xFFFFFFFFFFFFFULL) << 12;
+            scalar z;
+            std::memcpy(&z, &zb, sizeof(z));
+            z = z*((4 - R*(z*z*z))*(1.0/3.0));
+            z = z*((4 - R*(z*z*z))*(1.0/3.0));
+            z = z*((4 - R*(z*z*z))*(1.0/3.0));
+            z = z*((4 - R*(z*z*z))*(1.0/3.0));
+            return Re*z;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace mppic1D
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
