@@ -18,7 +18,9 @@ Description
     [35] with the grid solve's forcing, [19] from x^n, reflected at the
     walls (section 4.3), and the parcel volume per cell at x^{n+1} for
     theta^{n+1} [23]. Parcels beyond an end they leave through (section
-    4.5) are removed and counted. Equation numbers [n] are those of Andrews & O'Rourke
+    4.5) are removed and counted. draggedMove is the same update in the
+    vector kernels (simdKernels::moveDragged), for the drag per parcel
+    (section 6.2). Equation numbers [n] are those of Andrews & O'Rourke
     (1996).
 
 \*---------------------------------------------------------------------------*/

@@ -18,7 +18,8 @@ Class
 
 Description
     The parcel loops of the library (the fused kernel on a uniform column,
-    the lane sums of thetaRunSum and faceRunSum, the sort check), one
+    the drag per parcel at x~ and the move with it, the lane sums of
+    thetaRunSum and faceRunSum, the sort check), one
     source (simdKernelsTemplates.H over simdLanes.H) compiled once per
     instruction set, and the table of the one taken: chosen once, when
     the library loads, as the widest the processor runs:

@@ -36,6 +36,16 @@ Description
     of thetaRunSum and faceRunSum lane by lane, so that theta summed is
     what a restart recomputes.
 
+    The drag per parcel (the Re^(2/3) term, or radii that vary within a
+    species: parcelCloud's perParcelDrag_): provisional locates the x~
+    of a chunk and evaluates D of the drag law (dragLaw.H) per parcel,
+    moveDragged moves the chunk with it, each in loops that the compiler
+    vectorises: the table entries of a chunk in one or two segments are
+    selected from registers, the others read one by one. The operations
+    are those of parcelCloud's two passes in their order, but for
+    Re^(2/3) (dragLaw::twoThirdsPower); elementwise, so every path gives
+    the same bits.
+
 \*---------------------------------------------------------------------------*/
 
 namespace
