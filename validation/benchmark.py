@@ -18,6 +18,11 @@
   CPU time of a one-step run from a written time that writes at its end
   minus that of the same run that does not (median of three pairs run in
   turn).
+- the drag per parcel (the Re^(2/3) term, ReynoldsTerm true, and radii
+  spread over radiusRange (0.9 1.1) mm in the one species) against the
+  drag per species and cell (ReynoldsTerm false, one radius), 1e6 parcels
+  on one rank, run in turn under MPPIC_SIMD avx512 and avx2, as the ratio
+  to the latter;
 - the small case per step: the granularSedimentation tutorial as it is
   (problem 8: 500 parcels, 50 cells, 60,000 steps; 10,000 with --quick)
   with its normal log every step, the solver's "Time loop" figure (the
@@ -30,8 +35,9 @@ from the dictionaries; the initial write and the first step (which waits
 for every rank to start and locates the parcels once more) are excluded
 from the per-step figures; besides the mean over the steps, the fastest step is reported
 (the figure least disturbed by other load on a shared machine). Usage:
-    validation/benchmark.py [--quick] [--ranks 1,2] [--small]
-(--small: the small case only, printed, nothing written).
+    validation/benchmark.py [--quick] [--ranks 1,2] [--small] [--drag]
+(--small: the small case only, --drag: the drag rows only; printed,
+nothing written).
 Writes validation/results/benchmark.md and .json.
 """
 import json
@@ -191,10 +197,72 @@ def small_case(quick):
     return row
 
 
+DRAG_VARIANTS = [
+    ("per species and cell", {}, {}),
+    ("ReynoldsTerm true", {"drag/ReynoldsTerm": "true"}, {}),
+    ("radiusRange (0.9 1.1) mm", {},
+     {"injection/slug/radiusRange": "(0.9e-3 1.1e-3)"}),
+]
+
+
+def drag_rows(n=10**6, paths=("avx512", "avx2")):
+    """Parcel work of the drag per parcel against the drag per species and
+    cell (the first variant), 1 rank, per forced path, in turn."""
+    rows = []
+    steps = max(25, min(200, int(3e7/n)))
+    for path in paths:
+        base = None
+        for label, changed, added in DRAG_VARIANTS:
+            case = setup("benchdrag_%s_%d" % (path, len(rows)), 50, n, steps)
+            cp = os.path.join(case, "constant", "cloudProperties")
+            if changed:
+                caselib.set_entries(cp, changed)
+            if added:
+                caselib.add_entries(cp, added)
+            os.environ["MPPIC_SIMD"] = path
+            try:
+                out, rss, wall = timed(case, ["mppicDenseFoam"], "log.run")
+            except RuntimeError:
+                break           # a path this processor cannot run
+            finally:
+                del os.environ["MPPIC_SIMD"]
+            ns, sums, move = parse_timing(out)[:3]
+            fast = fastest_step(out)
+            if base is None:
+                base = (ns, fast)
+            m = re.search(r"Parcel pass: (\w+(?: \w+)?)", out)
+            rows.append({"parcels": n, "path": loop_path(out), "drag": label,
+                         "pass": m.group(1) if m else "?",
+                         "nsPerParcelStep": ns, "fastest": fast,
+                         "sums": sums, "move": move,
+                         "ratio": ns/base[0], "ratioFastest": fast/base[1]})
+            print(rows[-1], flush=True)
+    return rows
+
+
+def drag_lines(rows):
+    lines = ["", "The drag per parcel against the drag per species and cell"
+             " (1e6 parcels, 1 rank, each path in turn; ratio to the first"
+             " row of the path, mean over the steps and fastest step):", "",
+             "| path | drag | pass | parcel work [ns/parcel-step] | sums |"
+             " move | fastest step | ratio | ratio, fastest step |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append("| %s | %s | %s | %.2f | %.2f | %.2f | %.2f | %.1fx |"
+                     " %.1fx |" % (r["path"], r["drag"], r["pass"],
+                                   r["nsPerParcelStep"], r["sums"],
+                                   r["move"], r["fastest"], r["ratio"],
+                                   r["ratioFastest"]))
+    return lines
+
+
 def main():
     quick = "--quick" in sys.argv
     if "--small" in sys.argv:
         small_case(quick)
+        return
+    if "--drag" in sys.argv:
+        print("\n".join(drag_lines(drag_rows())))
         return
     ranks = [1, 2]
     if "--ranks" in sys.argv:
@@ -266,6 +334,7 @@ def main():
                           "boundNs": bound, "ratio": ns/bound,
                           "ratioFastest": fastest_step(out)/bound})
             print(paths[-1], flush=True)
+    drag = drag_rows()
     # bandwidth again after the runs: the machine's speed drifts
     bw2 = bandwidth()
     writes = []
@@ -352,6 +421,7 @@ def main():
         lines.append("| %.0e | %s | %.2f | %.2f | %.2f | %.2f | %.2f |" % (
             r["parcels"], r["path"], r["nsPerParcelStep"], r["fastest"],
             r["boundNs"], r["ratio"], r["ratioFastest"]))
+    lines += drag_lines(drag)
     lines += ["", "Writing 1e6 parcels (CPU seconds of the write: a one-step"
               " run that writes minus one that does not, median of three"
               " pairs):", "", "| format | CPU [s] | the three pairs [s] |",
@@ -374,6 +444,7 @@ def main():
     with open(os.path.join(caselib.RESULTS, "benchmark.json"), "w") as f:
         json.dump({"cpu": model, "extensions": ext, "bandwidth": [bw, bw2],
                    "parcels": rows, "grid": grid, "paths": paths,
+                   "drag": drag,
                    "writes": writes, "small": small}, f, indent=1)
     print("\n".join(lines))
 
