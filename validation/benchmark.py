@@ -77,6 +77,18 @@ def timed(case, cmd, log):
     return measured(case, cmd, log)[:3]
 
 
+def timed_on(case, path):
+    """The log of the solver in case under MPPIC_SIMD=path; None when this
+    processor cannot run the path."""
+    os.environ["MPPIC_SIMD"] = path
+    try:
+        return timed(case, ["mppicDenseFoam"], "log.run")[0]
+    except RuntimeError:
+        return None
+    finally:
+        del os.environ["MPPIC_SIMD"]
+
+
 def parse_timing(out):
     m = re.search(r"parcel work ([\d.e+-]+) ns per parcel-step \(sums "
                   r"([\d.e+-]+), move ([\d.e+-]+)", out)
@@ -219,13 +231,9 @@ def drag_rows(n=10**6, paths=("avx512", "avx2")):
                 caselib.set_entries(cp, changed)
             if added:
                 caselib.add_entries(cp, added)
-            os.environ["MPPIC_SIMD"] = path
-            try:
-                out, rss, wall = timed(case, ["mppicDenseFoam"], "log.run")
-            except RuntimeError:
+            out = timed_on(case, path)
+            if out is None:
                 break           # a path this processor cannot run
-            finally:
-                del os.environ["MPPIC_SIMD"]
             ns, sums, move = parse_timing(out)[:3]
             fast = fastest_step(out)
             if base is None:
@@ -321,13 +329,9 @@ def main():
         steps = max(25, min(200, int(3e7/n)))
         for path in ("avx512", "avx2", "sse2", "scalar"):
             case = setup("benchpath_%d_%s" % (n, path), 50, n, steps)
-            os.environ["MPPIC_SIMD"] = path
-            try:
-                out, rss, wall = timed(case, ["mppicDenseFoam"], "log.run")
-            except RuntimeError:
+            out = timed_on(case, path)
+            if out is None:
                 continue        # a path this processor cannot run
-            finally:
-                del os.environ["MPPIC_SIMD"]
             ns = parse_timing(out)[0]
             paths.append({"parcels": n, "path": loop_path(out),
                           "nsPerParcelStep": ns, "fastest": fastest_step(out),
