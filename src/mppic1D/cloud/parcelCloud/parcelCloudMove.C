@@ -18,13 +18,17 @@ Description
     [35] with the grid solve's forcing, [19] from x^n, reflected at the
     walls (section 4.3), and the parcel volume per cell at x^{n+1} for
     theta^{n+1} [23]. Parcels beyond an end they leave through (section
-    4.5) are removed and counted. Equation numbers [n] are those of Andrews & O'Rourke
+    4.5) are removed and counted. draggedMove is the same update in the
+    vector kernels (simdKernels::moveDragged), for the drag per parcel
+    (section 6.2). Equation numbers [n] are those of Andrews & O'Rourke
     (1996).
 
 \*---------------------------------------------------------------------------*/
 
 #include "parcelCloud.H"
 #include "thetaRunSum.H"
+#include "simdKernels.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -154,6 +158,62 @@ void Foam::mppic1D::parcelCloud::twoPassMove
         leftParticles_ += left.y();
         leftMass_ += left.z();
     }
+}
+
+
+void Foam::mppic1D::parcelCloud::draggedMove
+(
+    const columnGas& gas,
+    const scalar dt,
+    const parcelForcing& forcing
+)
+{
+    const label n = parcels_.size();
+    scalar* x = parcels_.x().data();
+    scalar* v = parcels_.v().data();
+    const bool interp = forcing.interpolated;
+    const simdKernels& kernels = simdKernels::active();
+    const fusedParcelKernel kernel(column_);
+    const simdKernels::draggedMove in
+    {
+        forcing.acc.cdata(),
+        interp ? forcing.accLo.cdata() : nullptr,
+        interp ? forcing.accHi.cdata() : nullptr,
+        forcing.uGas.cdata(), dt, restitution_, drag_->active()
+    };
+
+    padTheta_ = 0;
+    thetaRunSum thetaNew(padTheta_);
+    label seg[chunkSize], kNew[chunkSize];
+    scalar w[chunkSize], D[chunkSize], wNew[chunkSize], vol[chunkSize];
+    float r[chunkSize];
+    scalar vMax[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+
+    for (label p0 = 0; p0 < n; p0 += chunkSize)
+    {
+        // Segment and drag of x~ again, as the sums had them
+        const label m = min(label(chunkSize), n - p0);
+        provisionalChunk
+        (
+            gas, m, x + p0, v + p0, parcels_.radii(p0, m, r), dt, seg, w, D
+        );
+        kernels.moveDragged
+        (
+            kernel.uniform(), m, x + p0, v + p0, seg, w, D, in, kNew, wNew,
+            vMax
+        );
+
+        // theta^{n+1} [23] for the next step
+        for (label j = 0; j < m; ++j)
+        {
+            vol[j] = parcels_.volume(p0 + j);
+        }
+        thetaNew.add(m, kNew, wNew, vol);
+    }
+    thetaNew.finish();
+
+    maxParcelSpeed_ =
+        returnReduce(*std::max_element(vMax, vMax + 8), maxOp<scalar>());
 }
 
 
