@@ -45,23 +45,32 @@ void Foam::mppic1D::blockTridiagonal2::solve(Field<vector2D>& x)
     if (!n) return;
 
     // Forward elimination: with P_i = D_i - L_i work_{i-1},
-    // work_i = P_i^-1 U_i and y_i = P_i^-1 (R_i - L_i y_{i-1})
+    // work_i = P_i^-1 U_i and y_i = P_i^-1 (R_i - L_i y_{i-1}); the last
+    // row's work and y stay in registers for the next
     tensor2D Dinv = inv(diag_[0]);
-    work_[0] = Dinv & upper_[0];
-    y_[0] = Dinv & source_[0];
+    tensor2D w = Dinv & upper_[0];
+    vector2D y = Dinv & source_[0];
+    work_[0] = w;
+    y_[0] = y;
 
     for (label i = 1; i < n; ++i)
     {
-        Dinv = inv(diag_[i] - (lower_[i] & work_[i - 1]));
-        work_[i] = Dinv & upper_[i];
-        y_[i] = Dinv & (source_[i] - (lower_[i] & y_[i - 1]));
+        const tensor2D& Li = lower_[i];
+        const vector2D r = source_[i] - (Li & y);
+        Dinv = inv(diag_[i] - (Li & w));
+        w = Dinv & upper_[i];
+        y = Dinv & r;
+        work_[i] = w;
+        y_[i] = y;
     }
 
     // Back substitution
-    x[n - 1] = y_[n - 1];
+    vector2D xi = y;
+    x[n - 1] = xi;
     for (label i = n - 2; i >= 0; --i)
     {
-        x[i] = y_[i] - (work_[i] & x[i + 1]);
+        xi = y_[i] - (work_[i] & xi);
+        x[i] = xi;
     }
 }
 
@@ -89,19 +98,26 @@ Foam::scalar Foam::mppic1D::blockTridiagonal2::relativeResidual
     const Field<vector2D>& x
 ) const
 {
-    Field<vector2D> r;
-    residual(x, r);
+    // The residual of residual(), row by row, reduced as it is formed
+    const label n = diag_.size();
+    scalar rMax[2] = {0, 0}, sMax[2] = {0, 0};
+    for (label i = 0; i < n; ++i)
+    {
+        vector2D Ax = diag_[i] & x[i];
+        if (i > 0) Ax += lower_[i] & x[i - 1];
+        if (i < n - 1) Ax += upper_[i] & x[i + 1];
+        const vector2D r = source_[i] - Ax;
+        for (direction c = 0; c < 2; ++c)
+        {
+            rMax[c] = max(rMax[c], mag(r[c]));
+            sMax[c] = max(sMax[c], mag(source_[i][c]));
+        }
+    }
 
     scalar worst = 0;
     for (direction c = 0; c < 2; ++c)
     {
-        scalar rMax = 0, sMax = 0;
-        forAll(r, i)
-        {
-            rMax = max(rMax, mag(r[i][c]));
-            sMax = max(sMax, mag(source_[i][c]));
-        }
-        if (sMax > 0) worst = max(worst, rMax/sMax);
+        if (sMax[c] > 0) worst = max(worst, rMax[c]/sMax[c]);
     }
     return worst;
 }

@@ -25,6 +25,8 @@ Description
 
 #include "gridSystem.H"
 #include "checkedRead.H"
+#include <type_traits>
+#include <limits>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -107,84 +109,133 @@ void Foam::mppic1D::gridSystem::assemble
         R[i] = vector2D(a[i], sums.thetaTilde[i]);
     }
 
+    // The face coefficients, face by face without a dependence between
+    // faces (a loop the compiler vectorises). Every division is by a
+    // positive number, as the vectorised loop divides in every lane: with
+    // the FPE trap on, 0/0 in a lane whose result is discarded would stop
+    // the run. An empty face (volume 0, hence volumeB 0) divides 0 by the
+    // smallest positive double; any occupied face's volume is at least that
+    const scalar smallestVolume = std::numeric_limits<scalar>::denorm_min();
+    const scalar* __restrict__ h_ = h.cdata();
+    const scalar* __restrict__ vol = sums.volume.cdata();
+    const scalar* __restrict__ volB = sums.volumeB.cdata();
+    const scalar* __restrict__ volDB = sums.volumeDB.cdata();
+    const scalar* __restrict__ momDB = sums.momentumDB.cdata();
+    const scalar* __restrict__ forceDB = sums.forceDB.cdata();
+    // (G_ is zero without a stress model: only the model sets it)
+    const scalar* __restrict__ G = G_.cdata();
+    const scalar* __restrict__ aP = a.cdata();
+    const scalar* __restrict__ MP = M.cdata();
+    const scalar* __restrict__ paP = pa.cdata();
+    const scalar* __restrict__ pbP = pb.cdata();
+    const scalar* __restrict__ convP = conv.cdata();
+    const scalar* __restrict__ p0P = p0.cdata();
+    const scalar* __restrict__ t0P = t0.cdata();
+    scalar* __restrict__ thetaFk = thetaF_.data();
+    scalar* __restrict__ Ack = coeffA_.data();
+    scalar* __restrict__ Bk = coeffB_.data();
+    scalar* __restrict__ Ck = coeffC_.data();
+    scalar* __restrict__ Dk = coeffD_.data();
+    scalar* __restrict__ Ek = coeffE_.data();
+    scalar* __restrict__ m0k = m0_.data();
+    scalar* __restrict__ q0k = q0_.data();
+    vector2D* __restrict__ mLk = mL_.data();
+    vector2D* __restrict__ mRk = mR_.data();
+    vector2D* __restrict__ qLk = qL_.data();
+    vector2D* __restrict__ qRk = qR_.data();
+
+    // One loop per use of the gas and the drag (constants in the loop);
+    // the coefficient arrays are members of their own, apart from the
+    // inputs
+    auto faces = [&](auto gasTag, auto dragTag)
+    {
+        constexpr bool gasActive = decltype(gasTag)::value;
+        constexpr bool drag = decltype(dragTag)::value;
+        constexpr bool gasDrag = gasActive && drag;
+        #pragma GCC ivdep
+        for (label k = 1; k < N; ++k)
+        {
+            const label l = k - 1;
+            const scalar hk = h_[k];
+            const scalar Ah = A*hk;
+
+            // Coefficients [A1]-[A6] and theta_f [27b]
+            const scalar vk = vol[k], vBk = volB[k];
+            const scalar vDBk = volDB[k], mDBk = momDB[k];
+            const bool occupied = vk > 0;
+            const scalar thetaF = vk/Ah;
+            const scalar C = vBk/Ah;
+            const scalar E = occupied ? vBk/max(vk, smallestVolume) : 0;
+            const scalar Df = occupied ? 1 - E : 0;
+            const scalar F = rhoS*forceDB[k]/Ah;
+            const scalar abar = 0.5*(aP[l] + aP[k]);
+            const scalar Ac =
+                (gasDrag ? rhoS*vDBk : 0)/(Ah*(gasDrag ? abar : 1));
+            const scalar B = (drag ? rhoS*mDBk : 0)/Ah;
+            thetaFk[k] = thetaF;
+            Ack[k] = Ac;
+            Bk[k] = B;
+            Ck[k] = C;
+            Dk[k] = Df;
+            Ek[k] = E;
+
+            // Gas momentum [36]: M = m0 + mL & X_l + mR & X_k
+            const scalar GL = G[l];
+            const scalar GR = G[k];
+            // (m0, mL, mR are zero without a gas)
+            const scalar wM = dt/(1 + dt*Ac);
+            const scalar m0Gas =
+                wM
+               *(
+                    MP[k]/dt - (convP[k] - convP[l])/hk + B + abar*gx
+                  - (1 - C)*(p0P[k] - p0P[l])/hk
+                  - Df*(t0P[k] - t0P[l])/hk
+                );
+            const scalar m0 = gasActive ? m0Gas : 0;
+            const scalar mLx = gasActive ? wM*(1 - C)*paP[l]/hk : 0;
+            const scalar mLy =
+                gasActive ? wM*((1 - C)*pbP[l] + Df*GL)/hk : 0;
+            const scalar mRx = gasActive ? -(wM*(1 - C)*paP[k])/hk : 0;
+            const scalar mRy =
+                gasActive ? -(wM*((1 - C)*pbP[k] + Df*GR))/hk : 0;
+
+            // Particle correction flux [42]: Q = q0 + qL & X_l + qR & X_k
+            const scalar q0 =
+                rdtS
+               *(
+                    Ac*m0 - C*(p0P[k] - p0P[l])/hk
+                  - E*(t0P[k] - t0P[l])/hk - F
+                );
+            m0k[k] = m0;
+            q0k[k] = q0;
+            mLk[k].x() = mLx;
+            mLk[k].y() = mLy;
+            mRk[k].x() = mRx;
+            mRk[k].y() = mRy;
+            qLk[k].x() = rdtS*(Ac*mLx + C*paP[l]/hk);
+            qLk[k].y() = rdtS*(Ac*mLy + (C*pbP[l] + E*GL)/hk);
+            qRk[k].x() = rdtS*(Ac*mRx - C*paP[k]/hk);
+            qRk[k].y() = rdtS*(Ac*mRy - (C*pbP[k] + E*GR)/hk);
+        }
+    };
+    typedef std::true_type yes;
+    typedef std::false_type no;
+    if (gasActive && drag) faces(yes(), yes());
+    else if (gasActive) faces(yes(), no());
+    else if (drag) faces(no(), yes());
+    else faces(no(), no());
+
+    // Face k is the upper face of cell l and the lower face of cell k
     for (label k = 1; k < N; ++k)
     {
         const label l = k - 1;
-        const scalar Ah = A*h[k];
-
-        // Coefficients [A1]-[A6] and theta_f [27b]
-        const scalar thetaF = sums.volume[k]/Ah;
-        const scalar C = sums.volumeB[k]/Ah;
-        const scalar E =
-            sums.volume[k] > 0 ? sums.volumeB[k]/sums.volume[k] : 0;
-        const scalar Df = sums.volume[k] > 0 ? 1 - E : 0;
-        const scalar F = rhoS*sums.forceDB[k]/Ah;
-        const scalar abar = 0.5*(a[l] + a[k]);
-        const scalar Ac =
-            (gasActive && drag) ? rhoS*sums.volumeDB[k]/(Ah*abar) : 0;
-        const scalar B = drag ? rhoS*sums.momentumDB[k]/Ah : 0;
-        thetaF_[k] = thetaF;
-        coeffA_[k] = Ac;
-        coeffB_[k] = B;
-        coeffC_[k] = C;
-        coeffD_[k] = Df;
-        coeffE_[k] = E;
-
-        // Gas momentum [36]: M = m0 + mL & X_l + mR & X_k
-        vector2D mL(Zero), mR(Zero);
-        scalar m0 = 0;
-        if (gasActive)
-        {
-            const scalar wM = dt/(1 + dt*Ac);
-            m0 =
-                wM
-               *(
-                    M[k]/dt - (conv[k] - conv[l])/h[k] + B + abar*gx
-                  - (1 - C)*(p0[k] - p0[l])/h[k]
-                  - Df*(t0[k] - t0[l])/h[k]
-                );
-            mL = vector2D
-            (
-                wM*(1 - C)*pa[l],
-                wM*((1 - C)*pb[l] + Df*(stress ? G_[l] : 0))
-            )/h[k];
-            mR = -vector2D
-            (
-                wM*(1 - C)*pa[k],
-                wM*((1 - C)*pb[k] + Df*(stress ? G_[k] : 0))
-            )/h[k];
-        }
-
-        // Particle correction flux [42]: Q = q0 + qL & X_l + qR & X_k
-        const scalar GL = stress ? G_[l] : 0;
-        const scalar GR = stress ? G_[k] : 0;
-        const scalar q0 =
-            rdtS
-           *(
-                Ac*m0 - C*(p0[k] - p0[l])/h[k] - E*(t0[k] - t0[l])/h[k] - F
-            );
-        const vector2D qL
-        (
-            rdtS*(Ac*mL.x() + C*pa[l]/h[k]),
-            rdtS*(Ac*mL.y() + (C*pb[l] + E*GL)/h[k])
-        );
-        const vector2D qR
-        (
-            rdtS*(Ac*mR.x() - C*pa[k]/h[k]),
-            rdtS*(Ac*mR.y() - (C*pb[k] + E*GR)/h[k])
-        );
-
-        m0_[k] = m0;
-        q0_[k] = q0;
-        mL_[k] = mL;
-        mR_[k] = mR;
-        qL_[k] = qL;
-        qR_[k] = qR;
-
-        // Face k is the upper face of cell l and the lower face of cell k
+        const vector2D& mL = mL_[k];
+        const vector2D& mR = mR_[k];
+        const vector2D& qL = qL_[k];
+        const vector2D& qR = qR_[k];
         const tensor2D JL(mL.x(), mL.y(), qL.x(), qL.y());
         const tensor2D JR(mR.x(), mR.y(), qR.x(), qR.y());
-        const vector2D f0(m0, q0);
+        const vector2D f0(m0_[k], q0_[k]);
 
         const scalar cl = dtDx_[l];
         D[l] += cl*JL;
