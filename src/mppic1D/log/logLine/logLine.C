@@ -41,8 +41,13 @@ int Foam::mppic1D::logLine::formatG(char* buf, const double x)
     };
 
     // Decimal exponent e (10^e <= a < 10^(e + 1)) and the six digits m,
-    // rounded to nearest (ties to even, as printf in the default mode)
-    int e = int(std::floor(std::log10(a)));
+    // rounded to nearest (ties to even, as printf in the default mode).
+    // From the binary exponent (2^(b - 1) <= a < 2^b) the first guess is
+    // e or e - 1, never above: the passes step up to e before any other
+    // exponent can take the digits
+    int b = 0;
+    std::frexp(a, &b);
+    int e = int(std::floor((b - 1)*0.30102999566398119521));
     long long m = 0;
     for (int pass = 0; pass < 3; ++pass)
     {
