@@ -18,6 +18,7 @@ License
 #include "faceRunSum.H"
 #include "simdKernels.H"
 #include "simdLanes.H"
+#include "segmentSpan.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -44,13 +45,9 @@ void Foam::mppic1D::faceRunSum::add
     const label nS = nS_;
 
     // Segment range and one species? (integer reductions: vectorised)
-    label kMin = k[0], kMax = k[0], differ = 0;
-    for (label j = 0; j < m; ++j)
-    {
-        kMin = k[j] < kMin ? k[j] : kMin;
-        kMax = k[j] > kMax ? k[j] : kMax;
-    }
-    if (s)
+    label kMin, kMax, differ = 0;
+    const bool neighbours = neighbourSegments(m, k, kMin, kMax);
+    if (s && neighbours)
     {
         for (label j = 0; j < m; ++j)
         {
@@ -61,7 +58,7 @@ void Foam::mppic1D::faceRunSum::add
 
     // One or two neighbouring segments, one species and volume: per
     // segment the number of parcels with v > 0 and the sums of v
-    if (!differ && kMax - kMin <= 1 && sameVolume(m, vol))
+    if (!differ && neighbours && sameVolume(m, vol))
     {
         scalar a8[2][4][8];
         simdKernels::active().faceSegments(m, k, v, kMin, a8);
@@ -76,7 +73,7 @@ void Foam::mppic1D::faceRunSum::add
 
     // Per parcel, the run in registers (the members would be stored and
     // read back each parcel: sums_ may alias them)
-    if (differ || kMax > kMin)
+    if (differ || !neighbours || kMax > kMin)
     {
         scalar* __restrict__ sums = sums_.data();
         label keyRun = key_;

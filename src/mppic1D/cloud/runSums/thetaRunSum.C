@@ -18,6 +18,7 @@ License
 #include "thetaRunSum.H"
 #include "simdKernels.H"
 #include "simdLanes.H"
+#include "segmentSpan.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -40,17 +41,12 @@ void Foam::mppic1D::thetaRunSum::add
     const scalar* __restrict__ vol
 )
 {
-    // Segment range (integer reductions: vectorised)
-    label kMin = k[0], kMax = k[0];
-    for (label j = 0; j < m; ++j)
-    {
-        kMin = k[j] < kMin ? k[j] : kMin;
-        kMax = k[j] > kMax ? k[j] : kMax;
-    }
+    label kMin, kMax;
+    const bool neighbours = neighbourSegments(m, k, kMin, kMax);
 
     // One or two neighbouring segments, one volume (one species and
     // nParticle): per segment the sum of the weights, in eight lanes
-    if (kMax - kMin <= 1 && sameVolume(m, vol))
+    if (neighbours && sameVolume(m, vol))
     {
         scalar lanes[3][8];
         simdKernels::active().thetaSegments(m, k, w, kMin, lanes);
@@ -65,7 +61,7 @@ void Foam::mppic1D::thetaRunSum::add
 
     // Per parcel, the run in registers (the members would be stored and
     // read back each parcel: pad_ may alias them)
-    if (kMax > kMin)
+    if (!neighbours || kMax > kMin)
     {
         scalar* __restrict__ pad = pad_.data();
         label kRun = k_;
