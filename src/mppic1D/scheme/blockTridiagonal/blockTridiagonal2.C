@@ -85,10 +85,7 @@ void Foam::mppic1D::blockTridiagonal2::residual
     r.setSize(n);
     for (label i = 0; i < n; ++i)
     {
-        vector2D Ax = diag_[i] & x[i];
-        if (i > 0) Ax += lower_[i] & x[i - 1];
-        if (i < n - 1) Ax += upper_[i] & x[i + 1];
-        r[i] = source_[i] - Ax;
+        r[i] = rowResidual(x, i);
     }
 }
 
@@ -98,15 +95,12 @@ Foam::scalar Foam::mppic1D::blockTridiagonal2::relativeResidual
     const Field<vector2D>& x
 ) const
 {
-    // The residual of residual(), row by row, reduced as it is formed
+    // The residual row by row, reduced as it is formed
     const label n = diag_.size();
     scalar rMax[2] = {0, 0}, sMax[2] = {0, 0};
     for (label i = 0; i < n; ++i)
     {
-        vector2D Ax = diag_[i] & x[i];
-        if (i > 0) Ax += lower_[i] & x[i - 1];
-        if (i < n - 1) Ax += upper_[i] & x[i + 1];
-        const vector2D r = source_[i] - Ax;
+        const vector2D r = rowResidual(x, i);
         for (direction c = 0; c < 2; ++c)
         {
             rMax[c] = max(rMax[c], mag(r[c]));

@@ -70,6 +70,22 @@ class blockTridiagonal2
         Field<vector2D> y_;
 
 
+    // Private Member Functions
+
+        //- R_i - (A x)_i of block row i
+        inline vector2D rowResidual
+        (
+            const Field<vector2D>& x,
+            const label i
+        ) const
+        {
+            vector2D Ax = diag_[i] & x[i];
+            if (i > 0) Ax += lower_[i] & x[i - 1];
+            if (i < diag_.size() - 1) Ax += upper_[i] & x[i + 1];
+            return source_[i] - Ax;
+        }
+
+
 public:
 
     // Constructors
