@@ -267,6 +267,34 @@ void moveUniform
 // largest speed, the range of s, and the numbers of parcels (integers),
 // which go to lane 0 of their sums, the other lanes 0, so that every path
 // stores the same lanes
+// Registers of W lanes in one pass of moveInLanesLoop: on AVX2 the eight
+// lanes go in two passes over the chunk of one register each, so that a
+// pass's sums and constants fit the sixteen registers (lanes are summed
+// apart, so the passes give the bits of one); otherwise one pass
+const int passRegisters = W == 4 ? 1 : 8/W;
+typedef simd::lanesOf<W, passRegisters> H;
+
+mppic1D_lane H bcPass(const scalar x)
+{
+    return simd::broadcastOf<W, passRegisters>::value(x);
+}
+
+mppic1D_lane simd::lanesOf<W, 1> foldMaxPass(const H& x)
+{
+    return simd::foldOf<W, passRegisters>::max(x);
+}
+
+mppic1D_lane simd::lanesOf<W, 1> foldMinPass(const H& x)
+{
+    return simd::foldOf<W, passRegisters>::min(x);
+}
+
+mppic1D_lane simd::lanesOf<W, 1> foldCountPass(const H& x)
+{
+    return simd::sumOf<W, passRegisters>::value(x);
+}
+
+
 template<bool Span, bool Walls>
 mppic1D_lane void moveInLanesLoop
 (
@@ -287,108 +315,134 @@ mppic1D_lane void moveInLanesLoop
 )
 {
     typedef simd::lanesOf<W, 1> R;
-    const L zero = bc(0);
-    const L lo = bc(col.lo), hi = bc(col.hi);
-    const L xc0 = bc(col.xc0), rdx = bc(col.rdx), dtL = bc(dt);
-    const L me = bc(-e);
-    const L Bd = bc(B[0]), Bu = bc(B[1]), Ad = bc(A[0]), Au = bc(A[1]);
-    const L Bd1 = bc(B[Span ? 2 : 0]), Bu1 = bc(B[Span ? 3 : 1]);
-    const L Ad1 = bc(A[Span ? 2 : 0]), Au1 = bc(A[Span ? 3 : 1]);
-    const L one = bc(1), km1 = bc(scalar(k0 - 1)), kk0 = bc(scalar(k0));
+    const int hW = W*passRegisters;
 
     R vm = simd::foldMax(simd::load<W>(vMax));
-    // Per segment (lower, upper): weights at x^{n+1}, at the next x~, and
-    // at the next x~ the sums of v for v > 0 and v <= 0; the numbers of
-    // parcels with v > 0 at the next x~ and in the upper segment
-    L wNew[2] = {zero, zero}, wNext[2] = {zero, zero};
-    L vUp[2] = {zero, zero}, vDn[2] = {zero, zero};
+    // In lane registers: the numbers of parcels with v > 0 at the next x~
+    // and in the upper segment, the range of s
     const R zeroR = simd::broadcastOf<W, 1>::value(0);
     R nUp[2] = {zeroR, zeroR}, nHi[2] = {zeroR, zeroR};
     R sMin = simd::broadcastOf<W, 1>::value(GREAT);
     R sMax = simd::broadcastOf<W, 1>::value(-GREAT);
     R s2Min = sMin, s2Max = sMax;
 
-    for (label j = 0; j < m; j += 8)
+    for (int h = 0; h < 8; h += hW)
     {
-        const L xv = simd::load<W>(x + j), vv = simd::load<W>(v + j);
+        const H zero = bcPass(0);
+        const H lo = bcPass(col.lo), hi = bcPass(col.hi);
+        const H xc0 = bcPass(col.xc0), rdx = bcPass(col.rdx);
+        const H dtL = bcPass(dt);
+        const H me = bcPass(-e);
+        const H Bd = bcPass(B[0]), Bu = bcPass(B[1]);
+        const H Ad = bcPass(A[0]), Au = bcPass(A[1]);
+        const H Bd1 = bcPass(B[Span ? 2 : 0]), Bu1 = bcPass(B[Span ? 3 : 1]);
+        const H Ad1 = bcPass(A[Span ? 2 : 0]), Au1 = bcPass(A[Span ? 3 : 1]);
+        const H one = bcPass(1), km1 = bcPass(scalar(k0 - 1));
+        const H kk0 = bcPass(scalar(k0));
 
-        // [35], [19] and the reflection
-        const auto up = vv > zero;
-        L b = select(up, Bu, Bd), a = select(up, Au, Ad);
-        if (Span)
-        {
-            // Segment of x~
-            const L y =
-                Walls
-              ? reflected(advanced(xv, vv, dtL), lo, hi)
-              : advanced(xv, vv, dtL);
-            const auto upper =
-                aboveSegment(uniformCoordinate(y, xc0, rdx), kk0);
-            b = select(upper, select(up, Bu1, Bd1), b);
-            a = select(upper, select(up, Au1, Ad1), a);
-        }
-        L vp = velocity(b, a, vv);
-        L xp = advanced(xv, vp, dtL);
-        if (Walls)
-        {
-            reflectMoved(me, lo, hi, xp, vp);
-        }
-        simd::store(x + j, xp);
-        simd::store(v + j, vp);
-        vm = simd::maxLanes(vm, simd::foldMax(simd::magLanes(vp)));
+        // Per segment (lower, upper), lanes h .. h + hW - 1: weights at
+        // x^{n+1}, at the next x~, and at the next x~ the sums of v for
+        // v > 0 and v <= 0
+        H wNew[2] = {zero, zero}, wNext[2] = {zero, zero};
+        H vUp[2] = {zero, zero}, vDn[2] = {zero, zero};
 
-        // Weight at x^{n+1}
-        const L s = uniformCoordinate(xp, xc0, rdx);
-        sMin = simd::minLanes(sMin, simd::foldMin(s));
-        sMax = simd::maxLanes(sMax, simd::foldMax(s));
-        if (Span)
+        for (label j = h; j < m; j += 8)
         {
-            // Masks select the additions (one masked add each): the same
-            // bits as adding 0, as the sums start at +0 and never are -0
-            const auto upper = aboveSegment(s, kk0), lower = s < kk0;
-            wNew[0] = select(lower, wNew[0] + interiorWeight(s, km1), wNew[0]);
-            wNew[1] = select(upper, wNew[1] + interiorWeight(s, kk0), wNew[1]);
-            nHi[0] = nHi[0] + simd::foldCount(select(upper, one, zero));
-        }
-        else
-        {
-            wNew[0] = wNew[0] + interiorWeight(s, km1);
+            // The parcels of the next chunk asked for from memory (for
+            // writing) while this one is moved
+            __builtin_prefetch(x + j + fusedParcelKernel::maxChunk, 1);
+            __builtin_prefetch(v + j + fusedParcelKernel::maxChunk, 1);
+            const H xv = simd::memoryOf<W, passRegisters>::load(x + j);
+            const H vv = simd::memoryOf<W, passRegisters>::load(v + j);
+
+            // [35], [19] and the reflection
+            const auto up = vv > zero;
+            H b = select(up, Bu, Bd), a = select(up, Au, Ad);
+            if (Span)
+            {
+                // Segment of x~
+                const H y =
+                    Walls
+                  ? reflected(advanced(xv, vv, dtL), lo, hi)
+                  : advanced(xv, vv, dtL);
+                const auto upper =
+                    aboveSegment(uniformCoordinate(y, xc0, rdx), kk0);
+                b = select(upper, select(up, Bu1, Bd1), b);
+                a = select(upper, select(up, Au1, Ad1), a);
+            }
+            H vp = velocity(b, a, vv);
+            H xp = advanced(xv, vp, dtL);
+            if (Walls)
+            {
+                reflectMoved(me, lo, hi, xp, vp);
+            }
+            simd::store(x + j, xp);
+            simd::store(v + j, vp);
+            vm = simd::maxLanes(vm, foldMaxPass(simd::magLanes(vp)));
+
+            // Weight at x^{n+1}
+            const H s = uniformCoordinate(xp, xc0, rdx);
+            sMin = simd::minLanes(sMin, foldMinPass(s));
+            sMax = simd::maxLanes(sMax, foldMaxPass(s));
+            if (Span)
+            {
+                // Masks select the additions (one masked add each): the same
+                // bits as adding 0, as the sums start at +0 and never are -0
+                const auto upper = aboveSegment(s, kk0), lower = s < kk0;
+                wNew[0] =
+                    select(lower, wNew[0] + interiorWeight(s, km1), wNew[0]);
+                wNew[1] =
+                    select(upper, wNew[1] + interiorWeight(s, kk0), wNew[1]);
+                nHi[0] = nHi[0] + foldCountPass(select(upper, one, zero));
+            }
+            else
+            {
+                wNew[0] = wNew[0] + interiorWeight(s, km1);
+            }
+
+            // Weight, sign and velocity at the next x~ (reflected)
+            H y = advanced(xp, vp, dtL);
+            if (Walls)
+            {
+                y = reflected(y, lo, hi);
+            }
+            const H s2 = uniformCoordinate(y, xc0, rdx);
+            s2Min = simd::minLanes(s2Min, foldMinPass(s2));
+            s2Max = simd::maxLanes(s2Max, foldMaxPass(s2));
+            const auto up2 = vp > zero;
+            if (Span)
+            {
+                const auto upper = aboveSegment(s2, kk0), lower = s2 < kk0;
+                const H vu = select(up2, vp, zero);
+                const H vd = select(up2, zero, vp);
+                wNext[0] =
+                    select(lower, wNext[0] + interiorWeight(s2, km1), wNext[0]);
+                wNext[1] =
+                    select(upper, wNext[1] + interiorWeight(s2, kk0), wNext[1]);
+                const H n = select(up2, one, zero);
+                nHi[1] = nHi[1] + foldCountPass(select(upper, one, zero));
+                nUp[0] = nUp[0] + foldCountPass(select(lower, n, zero));
+                nUp[1] = nUp[1] + foldCountPass(select(upper, n, zero));
+                vUp[0] = select(lower, vUp[0] + vu, vUp[0]);
+                vDn[0] = select(lower, vDn[0] + vd, vDn[0]);
+                vUp[1] = select(upper, vUp[1] + vu, vUp[1]);
+                vDn[1] = select(upper, vDn[1] + vd, vDn[1]);
+            }
+            else
+            {
+                wNext[0] = wNext[0] + interiorWeight(s2, km1);
+                nUp[0] = nUp[0] + foldCountPass(select(up2, one, zero));
+                vUp[0] = select(up2, vUp[0] + vp, vUp[0]);
+                vDn[0] = select(up2, vDn[0], vDn[0] + vp);
+            }
         }
 
-        // Weight, sign and velocity at the next x~ (reflected)
-        L y = advanced(xp, vp, dtL);
-        if (Walls)
+        for (int r = 0; r < 2; ++r)
         {
-            y = reflected(y, lo, hi);
-        }
-        const L s2 = uniformCoordinate(y, xc0, rdx);
-        s2Min = simd::minLanes(s2Min, simd::foldMin(s2));
-        s2Max = simd::maxLanes(s2Max, simd::foldMax(s2));
-        const auto up2 = vp > zero;
-        if (Span)
-        {
-            const auto upper = aboveSegment(s2, kk0), lower = s2 < kk0;
-            const L vu = select(up2, vp, zero);
-            const L vd = select(up2, zero, vp);
-            wNext[0] =
-                select(lower, wNext[0] + interiorWeight(s2, km1), wNext[0]);
-            wNext[1] =
-                select(upper, wNext[1] + interiorWeight(s2, kk0), wNext[1]);
-            const L n = select(up2, one, zero);
-            nHi[1] = nHi[1] + simd::foldCount(select(upper, one, zero));
-            nUp[0] = nUp[0] + simd::foldCount(select(lower, n, zero));
-            nUp[1] = nUp[1] + simd::foldCount(select(upper, n, zero));
-            vUp[0] = select(lower, vUp[0] + vu, vUp[0]);
-            vDn[0] = select(lower, vDn[0] + vd, vDn[0]);
-            vUp[1] = select(upper, vUp[1] + vu, vUp[1]);
-            vDn[1] = select(upper, vDn[1] + vd, vDn[1]);
-        }
-        else
-        {
-            wNext[0] = wNext[0] + interiorWeight(s2, km1);
-            nUp[0] = nUp[0] + simd::foldCount(select(up2, one, zero));
-            vUp[0] = select(up2, vUp[0] + vp, vUp[0]);
-            vDn[0] = select(up2, vDn[0], vDn[0] + vp);
+            simd::store(sums.wNew[r] + h, wNew[r]);
+            simd::store(sums.wNext[r] + h, wNext[r]);
+            simd::store(sums.vUp[r] + h, vUp[r]);
+            simd::store(sums.vDn[r] + h, vDn[r]);
         }
     }
 
@@ -397,10 +451,6 @@ mppic1D_lane void moveInLanesLoop
     outside[1] = !(simd::registerMin<W>(s2Min) >= sLo && simd::registerMax<W>(s2Max) < sHi);
     for (int r = 0; r < 2; ++r)
     {
-        simd::store(sums.wNew[r], wNew[r]);
-        simd::store(sums.wNext[r], wNext[r]);
-        simd::store(sums.vUp[r], vUp[r]);
-        simd::store(sums.vDn[r], vDn[r]);
         for (int l = 1; l < 8; ++l)
         {
             sums.nUp[r][l] = 0;
