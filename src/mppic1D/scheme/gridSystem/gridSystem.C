@@ -41,7 +41,8 @@ Foam::mppic1D::gridSystem::gridSystem
     (
         getLabelInRangeOrDefault(cloudDict, "stressIterations", 0, 0, 100)
     ),
-    residual_(0)
+    residual_(0),
+    filtered_(false)
 {
     const label N = column.nCells();
     for (scalarField* f : {&tau_, &G_, &p0_, &tau0_, &convection_, &dtDx_,
@@ -59,6 +60,13 @@ Foam::mppic1D::gridSystem::gridSystem
         f->setSize(N + 1, Zero);
     }
     system_.resize(N);
+    for (scalarField* f : {&invThetaStar_, &m0W_, &q0W_})
+    {
+        f->setSize(N + 1, Zero);
+    }
+    mW_.setSize(N + 1);
+    qW_.setSize(N + 1);
+    wideSystem_.resize(N);
     for (label side = 0; side < 2; ++side)
     {
         endM0_[side] = 0;
@@ -74,7 +82,8 @@ void Foam::mppic1D::gridSystem::assemble
     const scalar dt,
     const columnGas& gas,
     const parcelCloud& cloud,
-    const parcelSums& sums
+    const parcelSums& sums,
+    const stressInterpolation& interpolation
 )
 {
     const label N = column_.nCells();
@@ -146,11 +155,13 @@ void Foam::mppic1D::gridSystem::assemble
 
     // One loop per use of the gas and the drag (constants in the loop);
     // the coefficient arrays are members of their own, apart from the
-    // inputs
-    auto faces = [&](auto gasTag, auto dragTag)
+    // inputs. Without faceStress (the filtered coupling) the fluxes leave
+    // out the stress, which assembleFiltered adds over three faces
+    auto faces = [&](auto gasTag, auto dragTag, auto faceStressTag)
     {
         constexpr bool gasActive = decltype(gasTag)::value;
         constexpr bool drag = decltype(dragTag)::value;
+        constexpr bool faceStress = decltype(faceStressTag)::value;
         constexpr bool gasDrag = gasActive && drag;
         #pragma GCC ivdep
         for (label k = 1; k < N; ++k)
@@ -178,6 +189,8 @@ void Foam::mppic1D::gridSystem::assemble
             Ck[k] = C;
             Dk[k] = Df;
             Ek[k] = E;
+            const scalar DfS = faceStress ? Df : 0;
+            const scalar ES = faceStress ? E : 0;
 
             // Gas momentum [36]: M = m0 + mL & X_l + mR & X_k
             const scalar GL = G[l];
@@ -189,22 +202,22 @@ void Foam::mppic1D::gridSystem::assemble
                *(
                     MP[k]/dt - (convP[k] - convP[l])/hk + B + abar*gx
                   - (1 - C)*(p0P[k] - p0P[l])/hk
-                  - Df*(t0P[k] - t0P[l])/hk
+                  - DfS*(t0P[k] - t0P[l])/hk
                 );
             const scalar m0 = gasActive ? m0Gas : 0;
             const scalar mLx = gasActive ? wM*(1 - C)*paP[l]/hk : 0;
             const scalar mLy =
-                gasActive ? wM*((1 - C)*pbP[l] + Df*GL)/hk : 0;
+                gasActive ? wM*((1 - C)*pbP[l] + DfS*GL)/hk : 0;
             const scalar mRx = gasActive ? -(wM*(1 - C)*paP[k])/hk : 0;
             const scalar mRy =
-                gasActive ? -(wM*((1 - C)*pbP[k] + Df*GR))/hk : 0;
+                gasActive ? -(wM*((1 - C)*pbP[k] + DfS*GR))/hk : 0;
 
             // Particle correction flux [42]: Q = q0 + qL & X_l + qR & X_k
             const scalar q0 =
                 rdtS
                *(
                     Ac*m0 - C*(p0P[k] - p0P[l])/hk
-                  - E*(t0P[k] - t0P[l])/hk - F
+                  - ES*(t0P[k] - t0P[l])/hk - F
                 );
             m0k[k] = m0;
             q0k[k] = q0;
@@ -213,17 +226,35 @@ void Foam::mppic1D::gridSystem::assemble
             mRk[k].x() = mRx;
             mRk[k].y() = mRy;
             qLk[k].x() = rdtS*(Ac*mLx + C*paP[l]/hk);
-            qLk[k].y() = rdtS*(Ac*mLy + (C*pbP[l] + E*GL)/hk);
+            qLk[k].y() = rdtS*(Ac*mLy + (C*pbP[l] + ES*GL)/hk);
             qRk[k].x() = rdtS*(Ac*mRx - C*paP[k]/hk);
-            qRk[k].y() = rdtS*(Ac*mRy - (C*pbP[k] + E*GR)/hk);
+            qRk[k].y() = rdtS*(Ac*mRy - (C*pbP[k] + ES*GR)/hk);
         }
     };
     typedef std::true_type yes;
     typedef std::false_type no;
-    if (gasActive && drag) faces(yes(), yes());
-    else if (gasActive) faces(yes(), no());
-    else if (drag) faces(no(), yes());
-    else faces(no(), no());
+    filtered_ = interpolation.filters(stress);
+    auto facesFor = [&](auto faceStressTag)
+    {
+        if (gasActive && drag) faces(yes(), yes(), faceStressTag);
+        else if (gasActive) faces(yes(), no(), faceStressTag);
+        else if (drag) faces(no(), yes(), faceStressTag);
+        else faces(no(), no(), faceStressTag);
+    };
+    if (filtered_)
+    {
+        facesFor(no());
+        assembleFiltered(dt, gas, cloud, sums, interpolation);
+        if (gas.ends().open())
+        {
+            assembleEnds
+            (
+                dt, gas, cloud, wideSystem_.band(0), wideSystem_.source()
+            );
+        }
+        return;
+    }
+    facesFor(yes());
 
     // Face k is the upper face of cell l and the lower face of cell k
     for (label k = 1; k < N; ++k)
@@ -250,7 +281,112 @@ void Foam::mppic1D::gridSystem::assemble
 
     if (gas.ends().open())
     {
-        assembleEnds(dt, gas, cloud);
+        assembleEnds(dt, gas, cloud, D, R);
+    }
+}
+
+
+void Foam::mppic1D::gridSystem::assembleFiltered
+(
+    const scalar dt,
+    const columnGas& gas,
+    const parcelCloud& cloud,
+    const parcelSums& sums,
+    const stressInterpolation& interpolation
+)
+{
+    // doc/scheme.md section 5.3. A parcel of segment k feels
+    // sum_o w_o a_{k+o}, a_j = -(tau~_j - tau~_{j-1})/(h_j rho_s theta*_j),
+    // in [35]; summed over the segment's parcels as the face force is in
+    // [A4], [A5], face k's fluxes [36] and [42] gain, for each face
+    // f = k + o of weight w_o,
+    //   M: -wM w_o (theta_f,k - C_k)/theta*_f (tau~_f - tau~_{f-1})/h_f,
+    //   Q: dt/rho_s (A_k M_stress - w_o C_k/theta*_f (tau~_f - tau~_{f-1})/h_f)
+    // with tau~ = tau0 + G theta~ [26]: linear in the cells k-2 .. k+1
+    const label N = column_.nCells();
+    const scalarField& h = column_.h();
+    const bool gasActive = gas.active();
+    const scalar rdtS = dt/cloud.rhoS();
+    const scalarField& G = G_;
+    const scalarField& t0 = tau0_;
+    const scalarField& inv = invThetaStar_;
+
+    for (label k = 1; k < N; ++k)
+    {
+        scalar w[3];
+        interpolation.segmentWeights(k, N, w);
+        const scalar Ac = coeffA_[k];
+        const scalar C = coeffC_[k];
+        const scalar wM = dt/(1 + dt*Ac);
+
+        // Slots c = 0 .. 3 are the cells k-2 .. k+1
+        FixedList<vector2D, 4> mS(Zero), qS(Zero);
+        scalar m0S = 0, q0S = 0;
+        for (label o = -1; o <= 1; ++o)
+        {
+            const label f = k + o;
+            if (!(w[o + 1] > 0)) continue;
+            const scalar dtau = (t0[f] - t0[f - 1])/h[f];
+            const scalar GHi = G[f]/h[f], GLo = G[f - 1]/h[f];
+            const label cHi = f - k + 2, cLo = cHi - 1;
+
+            // [36]: the drag-coupled part of the parcels' stress force
+            const scalar mc =
+                gasActive ? wM*w[o + 1]*(thetaF_[k] - C)*inv[f] : 0;
+            m0S -= mc*dtau;
+            mS[cHi].y() -= mc*GHi;
+            mS[cLo].y() += mc*GLo;
+
+            // [42]: the part of it the parcels keep
+            const scalar qc = rdtS*w[o + 1]*C*inv[f];
+            q0S -= qc*dtau;
+            qS[cHi].y() -= qc*GHi;
+            qS[cLo].y() += qc*GLo;
+        }
+
+        m0W_[k] = m0_[k] + m0S;
+        q0W_[k] = q0_[k] + rdtS*Ac*m0S + q0S;
+        for (label c = 0; c < 4; ++c)
+        {
+            mW_[k][c] = mS[c];
+            qW_[k][c] = rdtS*Ac*mS[c] + qS[c];
+        }
+        mW_[k][1] += mL_[k];
+        mW_[k][2] += mR_[k];
+        qW_[k][1] += qL_[k];
+        qW_[k][2] += qR_[k];
+    }
+
+    // Rows [14], [39]: face k is the upper face of cell k-1 and the lower
+    // face of cell k
+    for (label o = -2; o <= 2; ++o)
+    {
+        wideSystem_.band(o) = Zero;
+    }
+    wideSystem_.band(0) = tensor2D::I;
+    Field<vector2D>& R = wideSystem_.source();
+    const scalarField& a = gas.alphaRho();
+    forAll(R, i)
+    {
+        R[i] = vector2D(a[i], sums.thetaTilde[i]);
+    }
+    for (label k = 1; k < N; ++k)
+    {
+        const label l = k - 1;
+        const vector2D f0(m0W_[k], q0W_[k]);
+        const scalar cl = dtDx_[l], ck = dtDx_[k];
+        R[l] -= cl*f0;
+        R[k] += ck*f0;
+        for (label c = 0; c < 4; ++c)
+        {
+            const label cell = k + c - 2;
+            if (cell < 0 || cell >= N) continue;
+            const vector2D& m = mW_[k][c];
+            const vector2D& q = qW_[k][c];
+            const tensor2D J(m.x(), m.y(), q.x(), q.y());
+            wideSystem_.band(cell - l)[l] += cl*J;
+            wideSystem_.band(cell - k)[k] -= ck*J;
+        }
     }
 }
 
@@ -259,7 +395,9 @@ void Foam::mppic1D::gridSystem::assembleEnds
 (
     const scalar dt,
     const columnGas& gas,
-    const parcelCloud& cloud
+    const parcelCloud& cloud,
+    Field<tensor2D>& D,
+    Field<vector2D>& R
 )
 {
     // Open ends (doc/scheme.md section 4.5): the end face e carries the gas
@@ -277,8 +415,6 @@ void Foam::mppic1D::gridSystem::assembleEnds
     const scalarField& pa = gas.dpdAlphaRho();
     const scalarField& pb = gas.dpdTheta();
     const scalarField& conv = convection_;
-    Field<tensor2D>& D = system_.diag();
-    Field<vector2D>& R = system_.source();
 
     for (label side = 0; side < 2; ++side)
     {
@@ -391,8 +527,23 @@ void Foam::mppic1D::gridSystem::backSubstitute
     for (label k = 1; k < N; ++k)
     {
         const label l = k - 1;
-        Mnew[k] = m0_[k] + (mL_[k] & X_[l]) + (mR_[k] & X_[k]);
-        Q_[k] = q0_[k] + (qL_[k] & X_[l]) + (qR_[k] & X_[k]);
+        if (filtered_)
+        {
+            Mnew[k] = m0W_[k];
+            Q_[k] = q0W_[k];
+            for (label c = 0; c < 4; ++c)
+            {
+                const label cell = k + c - 2;
+                if (cell < 0 || cell >= N) continue;
+                Mnew[k] += mW_[k][c] & X_[cell];
+                Q_[k] += qW_[k][c] & X_[cell];
+            }
+        }
+        else
+        {
+            Mnew[k] = m0_[k] + (mL_[k] & X_[l]) + (mR_[k] & X_[k]);
+            Q_[k] = q0_[k] + (qL_[k] & X_[l]) + (qR_[k] & X_[k]);
+        }
 
         uGas[k] = gasActive ? Mnew[k]/(0.5*(a[l] + a[k])) : 0;
         acc[k] = acceleration(k, thetaF_[k]);
@@ -415,6 +566,33 @@ void Foam::mppic1D::gridSystem::backSubstitute
           ? Mnew[endSeg[side]]/a[endCell[side]]
           : 0;
         acc[endSeg[side]] = acceleration(f, thf);
+    }
+
+    // The filtered stress force (section 5.3): segment k (the end half
+    // segments as their neighbours 1 and N-1) feels the stress
+    // accelerations of faces k-1, k, k+1 over theta*, with the pressure
+    // gradient of its own face
+    if (filtered_)
+    {
+        scalarField aS(N + 1, Zero);
+        for (label j = 1; j < N; ++j)
+        {
+            aS[j] =
+               -(tauTilde_[j] - tauTilde_[j - 1])/h[j]*invThetaStar_[j]/rhoS;
+        }
+        for (label k = 0; k <= N; ++k)
+        {
+            const label kW = min(max(k, label(1)), N - 1);
+            const label f = kW == k ? k : nextFace[k == 0 ? 0 : 1];
+            scalar w[3];
+            interpolation.segmentWeights(kW, N, w);
+            scalar aStress = 0;
+            for (label o = -1; o <= 1; ++o)
+            {
+                if (w[o + 1] > 0) aStress += w[o + 1]*aS[kW + o];
+            }
+            acc[k] = gx - (pTilde_[f] - pTilde_[f - 1])/(h[f]*rhoS) + aStress;
+        }
     }
 
     // The stress force interpolated within the segments (section 5.2)
@@ -490,12 +668,33 @@ void Foam::mppic1D::gridSystem::solve
     // solved again (Newton on tau(theta~); the parcel sums, hence A..F, do
     // not change): a bed that a large step would push past close packing
     // then feels the full stress of where it goes
+    // The filtered coupling's 1/theta* (section 5.3), with the stress
+    // slope of the dilute limit
+    if (interpolation.filters(stress))
+    {
+        scalarField tau0(1), G0(1);
+        stressModel.correct(scalarField(1, Zero), tau0, G0);
+        interpolation.inverseThetaStar
+        (
+            column_, sums.volume, sums.thetaTilde, gas.rhoGPadded(),
+            G0[0], cloud.rhoS(), cloud.gx(), invThetaStar_
+        );
+    }
+
     scalarField thetaPrev;
     for (label iter = 0; ; ++iter)
     {
-        assemble(dt, gas, cloud, sums);
-        system_.solve(X_);
-        residual_ = system_.relativeResidual(X_);
+        assemble(dt, gas, cloud, sums, interpolation);
+        if (filtered_)
+        {
+            wideSystem_.solve(X_);
+            residual_ = wideSystem_.relativeResidual(X_);
+        }
+        else
+        {
+            system_.solve(X_);
+            residual_ = system_.relativeResidual(X_);
+        }
 
         if (!stress || iter >= stressIterations_) break;
         scalarField thetaNew(N);

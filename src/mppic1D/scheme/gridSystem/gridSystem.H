@@ -59,6 +59,8 @@ SourceFiles
 #include "parcelForcing.H"
 #include "stressInterpolation.H"
 #include "blockTridiagonal2.H"
+#include "blockPentadiagonal2.H"
+#include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -130,6 +132,24 @@ class gridSystem
         blockTridiagonal2 system_;
         Field<vector2D> X_;
 
+
+        // The filtered stress coupling (section 5.3)
+
+            //- Whether the last solve filtered the stress force
+            bool filtered_;
+
+            //- 1/theta* per face
+            scalarField invThetaStar_;
+
+            //- Face fluxes linear in the cells k-2 .. k+1 of face k:
+            //  M = m0 + sum_c mW_c & X_{k+c}, Q = q0 + sum_c qW_c & X_{k+c}
+            //  (the gas part of m0_, q0_ and the stress of three faces)
+            scalarField m0W_, q0W_;
+            List<FixedList<vector2D, 4>> mW_, qW_;
+
+            //- Its system
+            blockPentadiagonal2 wideSystem_;
+
         //- Relative residual of the solve
         scalar residual_;
 
@@ -143,15 +163,30 @@ class gridSystem
             const scalar dt,
             const columnGas& gas,
             const parcelCloud& cloud,
-            const parcelSums& sums
+            const parcelSums& sums,
+            const stressInterpolation& interpolation
         );
 
-        //- The rows of the end cells for the open ends
+        //- The filtered stress coupling's face fluxes and its block
+        //  pentadiagonal rows, from the stress-free face coefficients
+        void assembleFiltered
+        (
+            const scalar dt,
+            const columnGas& gas,
+            const parcelCloud& cloud,
+            const parcelSums& sums,
+            const stressInterpolation& interpolation
+        );
+
+        //- The rows of the end cells for the open ends, into the
+        //  diagonal blocks D and the source R of the system solved
         void assembleEnds
         (
             const scalar dt,
             const columnGas& gas,
-            const parcelCloud& cloud
+            const parcelCloud& cloud,
+            Field<tensor2D>& D,
+            Field<vector2D>& R
         );
 
         //- p~, tau~, M^{n+1}, Q and the parcel forcing from X_

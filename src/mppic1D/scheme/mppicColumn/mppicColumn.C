@@ -251,7 +251,8 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
                 {
                     "cloudName", "rho", "restitution", "sortInterval",
                     "stressIterations", "packingTolerance",
-                    "fusedParcelPass", "stressInterpolation", "species",
+                    "fusedParcelPass", "stressInterpolation", "filteredCoeffs",
+                    "species",
                     "drag", "solidsStress", "damping", "injection"
                 }
             ),

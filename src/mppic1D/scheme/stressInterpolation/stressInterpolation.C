@@ -19,6 +19,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "stressInterpolation.H"
+#include "checkedRead.H"
 
 // * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
 
@@ -28,6 +29,7 @@ Foam::mppic1D::stressInterpolation::methodNames
     { method::face, "face" },
     { method::sparse, "sparse" },
     { method::linear, "linear" },
+    { method::filtered, "filtered" },
 });
 
 
@@ -57,8 +59,20 @@ Foam::mppic1D::stressInterpolation::stressInterpolation
 )
 :
     dictPath_(cloudDict.name()),
-    method_(read(cloudDict))
-{}
+    method_(read(cloudDict)),
+    filterResponse_(1),
+    selfForceCap_(0)
+{
+    if (method_ == method::filtered)
+    {
+        const dictionary coeffs(cloudDict.subOrEmptyDict("filteredCoeffs"));
+        checkKeywords(coeffs, {"filterResponse", "selfForceCap"});
+        filterResponse_ =
+            getInRangeOrDefault(coeffs, "filterResponse", 0.1, 0, 1);
+        selfForceCap_ =
+            getInRangeOrDefault(coeffs, "selfForceCap", 0.9, 0, 1000);
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -121,6 +135,86 @@ void Foam::mppic1D::stressInterpolation::interpolate
         accHi[k] = fHi*(accT[k + 1] - accT[k]);
     }
     forcing.interpolated = true;
+}
+
+
+void Foam::mppic1D::stressInterpolation::segmentWeights
+(
+    const label k,
+    const label N,
+    scalar w[3]
+) const
+{
+    // A weight on a face beyond the first or last interior face goes to
+    // that face, so the weights of every segment add up to 1
+    scalar w3[3];
+    filterWeights(w3);
+    w[0] = w[1] = w[2] = 0;
+    for (label o = -1; o <= 1; ++o)
+    {
+        const label j = min(max(k + o, label(1)), N - 1);
+        w[j - k + 1] += w3[o + 1];
+    }
+}
+
+
+void Foam::mppic1D::stressInterpolation::inverseThetaStar
+(
+    const columnMesh& column,
+    const scalarField& segmentVolume,
+    const scalarField& thetaTilde,
+    const scalarField& rhoGPadded,
+    const scalar G0,
+    const scalar rhoS,
+    const scalar gx,
+    scalarField& inv
+) const
+{
+    // doc/scheme.md section 5.3.
+    // theta_W,j = sum_k w_{j-k}(k) V_k/(A h_j), the parcels' deposit on
+    // face j through the weights they feel: over theta_W the parcel force
+    // conserves momentum, and a lone parcel feels none of its own.
+    // theta^_j = (theta_{j-1} + theta_j)/2 at x~: over theta^ a lone
+    // parcel at weight w in its segment feels -(1+g) G (2w-1)/(rho_s h),
+    // its own deposit holding it, as on a bed; alone in the dilute limit
+    // tau = G0 theta that can exceed its weight less buoyancy g', and it
+    // floats. The force is linear in 1/theta*, so the blend
+    // 1/theta* = lam/theta^ + (1-lam)/theta_W caps that self-force at
+    // c g' with lam = min(1, c g' rho_s h/((1+g) G0))
+    const label N = column.nCells();
+    const scalarField& h = column.h();
+    const scalar A = column.area();
+    const scalar g = filterResponse_;
+    const scalar c = selfForceCap_;
+
+    scalarField deposit(N + 1, Zero);
+    for (label k = 1; k < N; ++k)
+    {
+        scalar w[3];
+        segmentWeights(k, N, w);
+        for (label o = -1; o <= 1; ++o)
+        {
+            if (w[o + 1] > 0) deposit[k + o] += w[o + 1]*segmentVolume[k];
+        }
+    }
+
+    // (Divisors at least 1e-300: a vectorised loop divides in every lane,
+    // and 1/0 in a discarded lane would trap with FOAM_SIGFPE)
+    const scalar capPerG = c/((1 + g)*max(G0, 1e-300));
+    inv.setSize(N + 1);
+    inv = 0;
+    for (label j = 1; j < N; ++j)
+    {
+        const scalar thetaW = deposit[j]/(A*h[j]);
+        const scalar thetaHat = 0.5*(thetaTilde[j - 1] + thetaTilde[j]);
+        const scalar rhoGf = 0.5*(rhoGPadded[j] + rhoGPadded[j + 1]);
+        const scalar weight = max(scalar(0), mag(gx)*(1 - rhoGf/rhoS));
+        const scalar lam =
+            G0 > 0 ? min(scalar(1), capPerG*weight*rhoS*h[j]) : 1;
+        inv[j] =
+            (thetaHat > 0 ? lam/max(thetaHat, 1e-300) : 0)
+          + (thetaW > 0 ? (1 - lam)/max(thetaW, 1e-300) : 0);
+    }
 }
 
 

@@ -23,7 +23,21 @@ Description
         segment's face (in parcelForcing::acc);
       - sparse: also interpolated towards a neighbouring segment that
         holds less than half as many particles;
-      - linear: always interpolated between the segments' midpoints.
+      - linear: always interpolated between the segments' midpoints;
+      - filtered: a parcel in segment k feels the stress accelerations of
+        faces k-1, k, k+1 with the weights ((1-g)/4, (1+g)/2, (1-g)/4)
+        (g: filterResponse, the weights' response to the odd-even mode),
+        each over a face volume fraction theta* between the parcels'
+        deposit W on that face and the grid mean theta^ of its two cells,
+        inside the implicit grid solve (block pentadiagonal; section 5.3).
+
+    filtered reads filteredCoeffs (all optional):
+    \table
+        Property       | Description                          | Default
+        filterResponse | g in [0, 1]; 1 is the paper's face force | 0.1
+        selfForceCap   | c in [0, 1000]: the force of a lone parcel's own deposit
+                         at most c times its weight less buoyancy   | 0.9
+    \endtable
 
     With face, an empty segment between occupied ones leaves its two cells
     uncoupled; gaps() counts such segments across which the stress jumps,
@@ -57,7 +71,7 @@ class stressInterpolation
 {
 public:
 
-    enum class method { face, sparse, linear };
+    enum class method { face, sparse, linear, filtered };
     static const Enum<method> methodNames;
 
 
@@ -69,6 +83,10 @@ private:
         const fileName dictPath_;
 
         const method method_;
+
+        //- filtered: g of the face weights and the self-force cap c
+        scalar filterResponse_;
+        scalar selfForceCap_;
 
 
     // Private Member Functions
@@ -93,8 +111,46 @@ public:
         //  (a stress model, and sparse or linear)
         bool interpolates(const bool stressActive) const
         {
-            return stressActive && method_ != method::face;
+            return
+                stressActive
+             && (method_ == method::sparse || method_ == method::linear);
         }
+
+        //- True when the stress force is filtered over three faces inside
+        //  the grid solve (a stress model, and filtered)
+        bool filters(const bool stressActive) const
+        {
+            return stressActive && method_ == method::filtered;
+        }
+
+        //- The weights of faces k-1, k, k+1 on a parcel of segment k
+        //  whose neighbour faces all exist (filtered)
+        void filterWeights(scalar w[3]) const
+        {
+            const scalar g = filterResponse_;
+            w[0] = w[2] = 0.25*(1 - g);
+            w[1] = 0.5*(1 + g);
+        }
+
+        //- The weights of segment k (1 .. N-1) on faces k-1, k, k+1,
+        //  those beyond face 1 or N-1 folded onto it
+        void segmentWeights(const label k, const label N, scalar w[3]) const;
+
+        //- filtered: 1/theta* per face (0 at the walls and where both
+        //  theta_W and theta^ are 0), from the segment volumes V_k at x~
+        //  [27b], theta at x~ [40], the gas density per cell (padded with
+        //  a ghost at each end) and the stress slope G0 of the dilute limit
+        void inverseThetaStar
+        (
+            const columnMesh& column,
+            const scalarField& segmentVolume,
+            const scalarField& thetaTilde,
+            const scalarField& rhoGPadded,
+            const scalar G0,
+            const scalar rhoS,
+            const scalar gx,
+            scalarField& inv
+        ) const;
 
         //- forcing.accLo and accHi from the stress tau~ of the solve,
         //  theta_f [27b] per face and theta^n per cell
