@@ -166,7 +166,15 @@ CASES = [
     bad("unknownStressInterpolation", CP, [("rho             1000;",
                                             "rho 1000; stressInterpolation smooth;")],
         keyword="stressInterpolation", values=["smooth"],
-        valid=["face", "sparse", "linear"]),
+        valid=["face", "sparse", "linear", "filtered"]),
+    bad("filterResponseOutOfRange", CP,
+        [("rho             1000;", "rho 1000; stressInterpolation filtered;"
+          " filteredCoeffs { filterResponse 1.5; }")],
+        scope="filteredCoeffs", keyword="filterResponse", values=[1.5]),
+    bad("negativeSelfForceCap", CP,
+        [("rho             1000;", "rho 1000; stressInterpolation filtered;"
+          " filteredCoeffs { selfForceCap -1; }")],
+        scope="filteredCoeffs", keyword="selfForceCap", values=[-1]),
     bad("fusedParcelPassNotBool", CP, [("rho             1000;",
                                         "rho 1000; fusedParcelPass often;")],
         scope="fusedParcelPass", keyword="fusedParcelPass", values=["often"]),
@@ -206,6 +214,10 @@ CASES = [
     misspelt("misspeltCloudKeyword", CP, "rho             1000;",
              "rho 1000;\nstressInterpolaton linear;", "",
              "stressInterpolaton", ["stressInterpolation", "sortInterval"]),
+    misspelt("misspeltFilteredCoeff", CP, "rho             1000;",
+             "rho 1000;\nstressInterpolation filtered;\n"
+             "filteredCoeffs { filterRespons 0.2; }", "filteredCoeffs",
+             "filterRespons", ["filterResponse", "selfForceCap"]),
     misspelt("misspeltSortInterval", CP, "rho             1000;",
              "rho 1000;\nsortIntervall 5;", "",
              "sortIntervall", ["sortInterval"]),

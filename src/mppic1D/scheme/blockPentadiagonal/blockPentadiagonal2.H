@@ -20,7 +20,7 @@ Description
     A block-pentadiagonal system with 2x2 blocks,
     \f$ \sum_{o=-2}^{2} A^{(o)}_i X_{i+o} = R_i \f$, solved directly by
     block Gaussian elimination within the band in O(N): the grid system of
-    the filtered stress coupling (doc/scheme.md section 5.3), whose face
+    the filtered stress coupling (doc/scheme.md section 5.2.1), whose face
     fluxes reach the cells of three faces. As blockTridiagonal2, no
     pivoting: the diagonal blocks are the identity plus dt/dx times the
     flux derivatives and dominate.

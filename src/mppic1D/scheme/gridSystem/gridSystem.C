@@ -295,7 +295,7 @@ void Foam::mppic1D::gridSystem::assembleFiltered
     const stressInterpolation& interpolation
 )
 {
-    // doc/scheme.md section 5.3. A parcel of segment k feels
+    // doc/scheme.md section 5.2.1. A parcel of segment k feels
     // sum_o w_o a_{k+o}, a_j = -(tau~_j - tau~_{j-1})/(h_j rho_s theta*_j),
     // in [35]; summed over the segment's parcels as the face force is in
     // [A4], [A5], face k's fluxes [36] and [42] gain, for each face
@@ -568,7 +568,7 @@ void Foam::mppic1D::gridSystem::backSubstitute
         acc[endSeg[side]] = acceleration(f, thf);
     }
 
-    // The filtered stress force (section 5.3): segment k (the end half
+    // The filtered stress force (section 5.2.1): segment k (the end half
     // segments as their neighbours 1 and N-1) feels the stress
     // accelerations of faces k-1, k, k+1 over theta*, with the pressure
     // gradient of its own face
@@ -668,7 +668,7 @@ void Foam::mppic1D::gridSystem::solve
     // solved again (Newton on tau(theta~); the parcel sums, hence A..F, do
     // not change): a bed that a large step would push past close packing
     // then feels the full stress of where it goes
-    // The filtered coupling's 1/theta* (section 5.3), with the stress
+    // The filtered coupling's 1/theta* (section 5.2.1), with the stress
     // slope of the dilute limit
     if (interpolation.filters(stress))
     {

@@ -133,7 +133,7 @@ class gridSystem
         Field<vector2D> X_;
 
 
-        // The filtered stress coupling (section 5.3)
+        // The filtered stress coupling (section 5.2.1)
 
             //- Whether the last solve filtered the stress force
             bool filtered_;

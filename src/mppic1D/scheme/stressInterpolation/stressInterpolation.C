@@ -170,7 +170,7 @@ void Foam::mppic1D::stressInterpolation::inverseThetaStar
     scalarField& inv
 ) const
 {
-    // doc/scheme.md section 5.3.
+    // doc/scheme.md section 5.2.1.
     // theta_W,j = sum_k w_{j-k}(k) V_k/(A h_j), the parcels' deposit on
     // face j through the weights they feel: over theta_W the parcel force
     // conserves momentum, and a lone parcel feels none of its own.

@@ -29,7 +29,7 @@ Description
         (g: filterResponse, the weights' response to the odd-even mode),
         each over a face volume fraction theta* between the parcels'
         deposit W on that face and the grid mean theta^ of its two cells,
-        inside the implicit grid solve (block pentadiagonal; section 5.3).
+        inside the implicit grid solve (block pentadiagonal; section 5.2.1).
 
     filtered reads filteredCoeffs (all optional):
     \table
