@@ -226,6 +226,13 @@ public:
             }
             scalar residual() const { return residual_; }
 
+            //- The direct solve of the last step, for the log: block
+            //  Thomas, or its pentadiagonal form (filtered)
+            const char* solverName() const
+            {
+                return filtered_ ? "blockPentadiagonal" : "blockThomas";
+            }
+
             //- dt/dx per cell of the last solve
             const scalarField& dtDx() const { return dtDx_; }
 

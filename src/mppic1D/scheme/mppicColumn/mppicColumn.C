@@ -226,7 +226,7 @@ void Foam::mppic1D::mppicColumn::logStep(const scalar dt) const
         << " acoustic max: " << CoAc*dt/dxMin << "\n"
         << "alpha." << cloud_.name().c_str() << " min: " << min(theta)
         << " max: " << max(theta) << "\n"
-        << "blockThomas:  Solving for (alphaRho.air alpha."
+        << grid_.solverName() << ":  Solving for (alphaRho.air alpha."
         << cloud_.name().c_str()
         << "), Initial residual = 1, Final residual = " << grid_.residual()
         << ", No Iterations 1\n";
