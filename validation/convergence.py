@@ -101,7 +101,12 @@ SCHEMES = [
      {"stressInterpolation": "linear",
       "damping": {"type": "relaxation",
                   "timeScale": {"type": "nonEquilibrium", "e": 0.9}}}),
+    ("filtered", "stressInterpolation filtered (filterResponse 0.1, "
+     "selfForceCap 0.9), damping none",
+     {"stressInterpolation": "filtered", "damping": {"type": "none"}}),
 ]
+#: couplings run by the fine and bed sweeps (--schemes; None: all)
+RUN_SCHEMES = None
 SCHEME_TEXT = {k: t for k, t, _ in SCHEMES}
 # smooth slab: the issue's bound on std theta over 0.62-0.85 m at 1 s
 SMOOTH = 0.02
@@ -432,7 +437,8 @@ def sweeps(p, quick, fine_max=FINE_CELLS[-1]):
         for sweep, cs in (("fine", fine), ("bed", bed)):
             for c in cs:
                 for k, _, _ in SCHEMES:
-                    out.append((sweep, c, n0, d0*c0/c, k))
+                    if RUN_SCHEMES is None or k in RUN_SCHEMES:
+                        out.append((sweep, c, n0, d0*c0/c, k))
     return out
 
 
@@ -990,10 +996,15 @@ def main():
     ap.add_argument("--sweeps", nargs="*", default=None,
                     help="run only these sweeps (grid dx diag dt ppc fine bed); "
                     "the other rows are kept from results/convergence.json")
+    ap.add_argument("--schemes", nargs="*", default=None,
+                    help="with --sweeps fine bed: run only these couplings "
+                    "of SCHEMES; the others' rows are kept")
     ap.add_argument("--fine-max", type=int, default=1600,
                     help="largest grid of the fine and bed sweeps (default "
                     "1600; 3200 takes about 40 min)")
     args = ap.parse_args()
+    global RUN_SCHEMES
+    RUN_SCHEMES = args.schemes
     t0 = time.time()
     os.makedirs(SCRATCH, exist_ok=True)
     os.makedirs(RESULTS, exist_ok=True)
@@ -1023,7 +1034,9 @@ def main():
         if (old["mode"] == "quick") != args.quick:
             sys.exit("--sweeps: results/convergence.json is a %s run" % old["mode"])
         kept = [r for r in old["runs"]
-                if not (r["key"] in selected and r["sweep"] in args.sweeps)]
+                if not (r["key"] in selected and r["sweep"] in args.sweeps
+                        and (args.schemes is None
+                             or r.get("scheme") in args.schemes))]
         prev = old.get("solver", {})
         by = prev.pop("bySweep", {})
         for r in kept:

@@ -15,6 +15,7 @@ License
 
 \*---------------------------------------------------------------------------*/
 #include "blockPentadiagonal2.H"
+#include "blockRelativeResidual.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -98,8 +99,7 @@ Foam::scalar Foam::mppic1D::blockPentadiagonal2::relativeResidual
 {
     const label n = source_.size();
     const label bw = bandwidth;
-    scalar rMax[2] = {0, 0}, sMax[2] = {0, 0};
-    for (label i = 0; i < n; ++i)
+    auto rowResidual = [&](const label i)
     {
         vector2D Ax = Zero;
         for (label o = -bw; o <= bw; ++o)
@@ -109,20 +109,9 @@ Foam::scalar Foam::mppic1D::blockPentadiagonal2::relativeResidual
                 Ax += band_[o + bw][i] & x[i + o];
             }
         }
-        const vector2D r = source_[i] - Ax;
-        for (direction c = 0; c < 2; ++c)
-        {
-            rMax[c] = max(rMax[c], mag(r[c]));
-            sMax[c] = max(sMax[c], mag(source_[i][c]));
-        }
-    }
-
-    scalar worst = 0;
-    for (direction c = 0; c < 2; ++c)
-    {
-        if (sMax[c] > 0) worst = max(worst, rMax[c]/sMax[c]);
-    }
-    return worst;
+        return source_[i] - Ax;
+    };
+    return blockRelativeResidual(source_, rowResidual);
 }
 
 

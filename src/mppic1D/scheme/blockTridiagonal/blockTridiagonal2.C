@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "blockTridiagonal2.H"
+#include "blockRelativeResidual.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -95,25 +96,10 @@ Foam::scalar Foam::mppic1D::blockTridiagonal2::relativeResidual
     const Field<vector2D>& x
 ) const
 {
-    // The residual row by row, reduced as it is formed
-    const label n = diag_.size();
-    scalar rMax[2] = {0, 0}, sMax[2] = {0, 0};
-    for (label i = 0; i < n; ++i)
-    {
-        const vector2D r = rowResidual(x, i);
-        for (direction c = 0; c < 2; ++c)
-        {
-            rMax[c] = max(rMax[c], mag(r[c]));
-            sMax[c] = max(sMax[c], mag(source_[i][c]));
-        }
-    }
-
-    scalar worst = 0;
-    for (direction c = 0; c < 2; ++c)
-    {
-        if (sMax[c] > 0) worst = max(worst, rMax[c]/sMax[c]);
-    }
-    return worst;
+    return blockRelativeResidual
+    (
+        source_, [&](const label i) { return rowResidual(x, i); }
+    );
 }
 
 
