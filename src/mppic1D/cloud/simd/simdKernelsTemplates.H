@@ -260,13 +260,17 @@ void moveUniform
 // cell a step, so that no x~ in them was reflected) nothing is
 // reflected: where x^{n+1} lies in the segments, nothing had to be, and
 // the next x~ lies in them only if it needed no reflection either;
-// otherwise the caller reflects the chunk and sums it again.
+// otherwise the caller reflects the chunk and sums it again. So without
+// Walls the guess at the next x~ counts only where it held at x^{n+1},
+// and the loop keeps only the range of s at x^{n+1}: the next x~ lie
+// within the chunk's largest |v| dt of them, and where that bound leaves
+// [sLo, sHi), their range is found from the moved x and v.
 //
 // The weights and velocities are summed lane by lane (lane l: parcels
 // j = l mod 8). What is exact in any order is kept in one register: the
-// largest speed, the range of s, and the numbers of parcels (integers),
-// which go to lane 0 of their sums, the other lanes 0, so that every path
-// stores the same lanes
+// largest speed, the range of s, and the numbers of parcels (integer
+// counters), which go to lane 0 of their sums, the other lanes 0, so
+// that every path stores the same lanes
 // Registers of W lanes in one pass of moveInLanesLoop: on AVX2 the eight
 // lanes go in two passes over the chunk of one register each, so that a
 // pass's sums and constants fit the sixteen registers (lanes are summed
@@ -289,9 +293,11 @@ mppic1D_lane simd::lanesOf<W, 1> foldMinPass(const H& x)
     return simd::foldOf<W, passRegisters>::min(x);
 }
 
-mppic1D_lane simd::lanesOf<W, 1> foldCountPass(const H& x)
+typedef simd::countsOf<W> C;
+
+mppic1D_lane C countPass(const C& n, const simd::masksOf<W, passRegisters>& c)
 {
-    return simd::sumOf<W, passRegisters>::value(x);
+    return simd::countOf<W, passRegisters>::add(n, c);
 }
 
 
@@ -317,11 +323,13 @@ mppic1D_lane void moveInLanesLoop
     typedef simd::lanesOf<W, 1> R;
     const int hW = W*passRegisters;
 
-    R vm = simd::foldMax(simd::load<W>(vMax));
-    // In lane registers: the numbers of parcels with v > 0 at the next x~
-    // and in the upper segment, the range of s
-    const R zeroR = simd::broadcastOf<W, 1>::value(0);
-    R nUp[2] = {zeroR, zeroR}, nHi[2] = {zeroR, zeroR};
+    // In lane registers: the largest speed of the chunk, the numbers of
+    // parcels with v > 0 at the next x~ and in the upper segment (integer
+    // counters), the range of s at x^{n+1} and (with Walls) that at the
+    // next x~
+    R vm = simd::broadcastOf<W, 1>::value(0);
+    const C zeroC = C();
+    C nUp[2] = {zeroC, zeroC}, nHi[2] = {zeroC, zeroC};
     R sMin = simd::broadcastOf<W, 1>::value(GREAT);
     R sMax = simd::broadcastOf<W, 1>::value(-GREAT);
     R s2Min = sMin, s2Max = sMax;
@@ -337,7 +345,7 @@ mppic1D_lane void moveInLanesLoop
         const H Ad = bcPass(A[0]), Au = bcPass(A[1]);
         const H Bd1 = bcPass(B[Span ? 2 : 0]), Bu1 = bcPass(B[Span ? 3 : 1]);
         const H Ad1 = bcPass(A[Span ? 2 : 0]), Au1 = bcPass(A[Span ? 3 : 1]);
-        const H one = bcPass(1), km1 = bcPass(scalar(k0 - 1));
+        const H km1 = bcPass(scalar(k0 - 1));
         const H kk0 = bcPass(scalar(k0));
 
         // Per segment (lower, upper), lanes h .. h + hW - 1: weights at
@@ -393,7 +401,7 @@ mppic1D_lane void moveInLanesLoop
                     select(lower, wNew[0] + interiorWeight(s, km1), wNew[0]);
                 wNew[1] =
                     select(upper, wNew[1] + interiorWeight(s, kk0), wNew[1]);
-                nHi[0] = nHi[0] + foldCountPass(select(upper, one, zero));
+                nHi[0] = countPass(nHi[0], upper);
             }
             else
             {
@@ -407,8 +415,11 @@ mppic1D_lane void moveInLanesLoop
                 y = reflected(y, lo, hi);
             }
             const H s2 = uniformCoordinate(y, xc0, rdx);
-            s2Min = simd::minLanes(s2Min, foldMinPass(s2));
-            s2Max = simd::maxLanes(s2Max, foldMaxPass(s2));
+            if (Walls)
+            {
+                s2Min = simd::minLanes(s2Min, foldMinPass(s2));
+                s2Max = simd::maxLanes(s2Max, foldMaxPass(s2));
+            }
             const auto up2 = vp > zero;
             if (Span)
             {
@@ -419,10 +430,9 @@ mppic1D_lane void moveInLanesLoop
                     select(lower, wNext[0] + interiorWeight(s2, km1), wNext[0]);
                 wNext[1] =
                     select(upper, wNext[1] + interiorWeight(s2, kk0), wNext[1]);
-                const H n = select(up2, one, zero);
-                nHi[1] = nHi[1] + foldCountPass(select(upper, one, zero));
-                nUp[0] = nUp[0] + foldCountPass(select(lower, n, zero));
-                nUp[1] = nUp[1] + foldCountPass(select(upper, n, zero));
+                nHi[1] = countPass(nHi[1], upper);
+                nUp[0] = countPass(nUp[0], simd::both(lower, up2));
+                nUp[1] = countPass(nUp[1], simd::both(upper, up2));
                 vUp[0] = select(lower, vUp[0] + vu, vUp[0]);
                 vDn[0] = select(lower, vDn[0] + vd, vDn[0]);
                 vUp[1] = select(upper, vUp[1] + vu, vUp[1]);
@@ -431,7 +441,7 @@ mppic1D_lane void moveInLanesLoop
             else
             {
                 wNext[0] = wNext[0] + interiorWeight(s2, km1);
-                nUp[0] = nUp[0] + foldCountPass(select(up2, one, zero));
+                nUp[0] = countPass(nUp[0], up2);
                 vUp[0] = select(up2, vUp[0] + vp, vUp[0]);
                 vDn[0] = select(up2, vDn[0], vDn[0] + vp);
             }
@@ -446,23 +456,57 @@ mppic1D_lane void moveInLanesLoop
         }
     }
 
-    simd::store(vMax, vm);
-    outside[0] = !(simd::registerMin<W>(sMin) >= sLo && simd::registerMax<W>(sMax) < sHi);
-    outside[1] = !(simd::registerMin<W>(s2Min) >= sLo && simd::registerMax<W>(s2Max) < sHi);
+    const scalar vChunk = simd::registerMax<W>(vm);
+    simd::store(vMax, simd::maxLanes(simd::foldMax(simd::load<W>(vMax)), vm));
+    auto inRange = [&](const scalar lo, const scalar hi)
+    {
+        return lo >= sLo && hi < sHi;
+    };
+    const scalar s0 = simd::registerMin<W>(sMin);
+    const scalar s1 = simd::registerMax<W>(sMax);
+    outside[0] = !inRange(s0, s1);
+    if (Walls)
+    {
+        outside[1] =
+            !inRange(simd::registerMin<W>(s2Min), simd::registerMax<W>(s2Max));
+    }
+    else if (outside[0])
+    {
+        // The next x~ count only where x^{n+1} lie in the segments
+        outside[1] = true;
+    }
+    else
+    {
+        // The next x~ (not reflected) lie within margin of the x^{n+1} in
+        // s: |v| dt/dx with the rounding of x + v dt and of s (a few
+        // ulps of the positions, in cells), here bounded far above. Closer
+        // to the ends of the segments, the s of the next x~ are compared
+        const scalar margin =
+            (1 + 1e-9)*vChunk*dt*col.rdx
+          + 1e-9*col.rdx*(mag(col.lo) + mag(col.hi) + mag(col.xc0));
+        outside[1] = !inRange(s0 - margin, s1 + margin);
+        if (outside[1])
+        {
+            scalar lo = GREAT, hi = -GREAT;
+            for (label j = 0; j < m; ++j)
+            {
+                const scalar s2 =
+                    uniformCoordinate(advanced(x[j], v[j], dt), col.xc0, col.rdx);
+                lo = s2 < lo ? s2 : lo;
+                hi = s2 > hi ? s2 : hi;
+            }
+            outside[1] = !inRange(lo, hi);
+        }
+    }
+    // The numbers in lane 0 (their lane total), each stored whole
     for (int r = 0; r < 2; ++r)
     {
-        for (int l = 1; l < 8; ++l)
-        {
-            sums.nUp[r][l] = 0;
-        }
-        sums.nUp[r][0] = simd::registerTotal<W>(nUp[r]);
+        simd::store(sums.nUp[r], simd::firstLane<W>(simd::countTotal(nUp[r])));
     }
-    for (int l = 1; l < 8; ++l)
-    {
-        sums.nHiNew[l] = sums.nHiNext[l] = 0;
-    }
-    sums.nHiNew[0] = simd::registerTotal<W>(nHi[0]);
-    sums.nHiNext[0] = simd::registerTotal<W>(nHi[1]);
+    sums.nHiNewTotal = simd::countTotal(nHi[0]);
+    sums.nHiNextTotal = simd::countTotal(nHi[1]);
+    simd::store(sums.nHiNew, simd::firstLane<W>(sums.nHiNewTotal));
+    simd::store(sums.nHiNext, simd::firstLane<W>(sums.nHiNextTotal));
 }
 
 
@@ -547,8 +591,6 @@ void moveInLanes
     sums.k = k0;
     sums.span = span;
     sums.nextFits = !reflect && !outside[1];
-    sums.nHiNewTotal = laneTotal(sums.nHiNew);
-    sums.nHiNextTotal = laneTotal(sums.nHiNext);
 
     if (!sums.newFits)
     {

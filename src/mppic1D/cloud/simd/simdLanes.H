@@ -188,6 +188,43 @@ mppic1D_lane lanes<W> broadcast(const scalar x)
 }
 
 
+//- x in lane 0, +0 in the others
+template<int W, int P>
+struct firstLaneOf
+{
+    mppic1D_lane static lanesOf<W, P> value(const scalar x)
+    {
+        return {firstLaneOf<W, P/2>::value(x), broadcastOf<W, P/2>::value(0)};
+    }
+};
+
+template<int W>
+struct firstLaneOf<W, 1>
+{
+    mppic1D_lane static lanesOf<W, 1> value(const scalar x)
+    {
+        typename registerOf<W>::value r{};
+        r[0] = x;
+        return {r};
+    }
+};
+
+template<>
+struct firstLaneOf<1, 1>
+{
+    mppic1D_lane static lanesOf<1, 1> value(const scalar x)
+    {
+        return {x};
+    }
+};
+
+template<int W>
+mppic1D_lane lanes<W> firstLane(const scalar x)
+{
+    return firstLaneOf<W, 8/W>::value(x);
+}
+
+
 //- Lanes from and to memory (lane l at p[l]), register by register
 template<int W, int P>
 struct memoryOf
@@ -348,32 +385,6 @@ struct foldOf<W, 1>
 };
 
 
-//- The halves added into one register (exact for integer counts, in
-//  any order)
-template<int W, int P>
-struct sumOf
-{
-    mppic1D_lane static lanesOf<W, 1> value(const lanesOf<W, P>& x)
-    {
-        return sumOf<W, P/2>::value(x.a) + sumOf<W, P/2>::value(x.b);
-    }
-};
-
-template<int W>
-struct sumOf<W, 1>
-{
-    mppic1D_lane static lanesOf<W, 1> value(const lanesOf<W, 1>& x)
-    {
-        return x;
-    }
-};
-
-template<int W>
-mppic1D_lane lanesOf<W, 1> foldCount(const lanes<W>& x)
-{
-    return sumOf<W, 8/W>::value(x);
-}
-
 template<int W>
 mppic1D_lane lanesOf<W, 1> foldMin(const lanes<W>& x)
 {
@@ -386,18 +397,85 @@ mppic1D_lane lanesOf<W, 1> foldMax(const lanes<W>& x)
     return foldOf<W, 8/W>::max(x);
 }
 
-//- The lanes of one register added (exact for integer counts)
+//- W counters of lanes in which masks hold (integers: exact in any order)
 template<int W>
-mppic1D_lane scalar registerTotal(const lanesOf<W, 1>& x)
+struct countsOf
 {
-    scalar l[W];
-    std::memcpy(l, &x, sizeof(l));
-    scalar r = 0;
+    typename registerOf<W>::bits a;
+};
+
+//- The counters n plus the lanes of c that hold, P registers of c folded
+//  into one of counters (a lane of a vector mask that holds is -1)
+template<int W, int P>
+struct countOf
+{
+    mppic1D_lane static countsOf<W> add
+    (
+        const countsOf<W>& n,
+        const masksOf<W, P>& c
+    )
+    {
+        return countOf<W, P/2>::add(countOf<W, P/2>::add(n, c.a), c.b);
+    }
+};
+
+template<int W>
+struct countOf<W, 1>
+{
+    mppic1D_lane static countsOf<W> add
+    (
+        const countsOf<W>& n,
+        const masksOf<W, 1>& c
+    )
+    {
+        return {n.a - c.a};
+    }
+};
+
+template<>
+struct countOf<1, 1>
+{
+    mppic1D_lane static countsOf<1> add
+    (
+        const countsOf<1>& n,
+        const masksOf<1, 1>& c
+    )
+    {
+        return {n.a + (c.a ? 1 : 0)};
+    }
+};
+
+//- Lanes in which both masks hold
+template<int W, int P>
+mppic1D_lane masksOf<W, P> both(const masksOf<W, P>& c, const masksOf<W, P>& d)
+{
+    return {both(c.a, d.a), both(c.b, d.b)};
+}
+
+template<int W>
+mppic1D_lane masksOf<W, 1> both(const masksOf<W, 1>& c, const masksOf<W, 1>& d)
+{
+    return {c.a & d.a};
+}
+
+template<>
+mppic1D_lane masksOf<1, 1> both(const masksOf<1, 1>& c, const masksOf<1, 1>& d)
+{
+    return {c.a && d.a};
+}
+
+//- The counters of one register added
+template<int W>
+mppic1D_lane scalar countTotal(const countsOf<W>& n)
+{
+    int64_t l[W];
+    std::memcpy(l, &n.a, sizeof(l));
+    int64_t r = 0;
     for (int i = 0; i < W; ++i)
     {
         r += l[i];
     }
-    return r;
+    return scalar(r);
 }
 
 
