@@ -51,7 +51,11 @@ The group "damping" repeats the hard cases with collision damping
 without it, free fall onto the wall (D = 0), a single parcel, and the
 polydisperse problems 9 and 10 (fronts against the drift flux, the beds
 separated and at rest), beside the undamped rows of the same cases (group
-"polydisperse" for the fronts of 9 and the rest of 10).
+"polydisperse" for the fronts of 9 and the rest of 10). The group
+"filtered coupling" repeats them with stressInterpolation filtered
+(doc/scheme.md 5.2.1), which also has rows among the coefficients (P_s 50
+and 500, problem 8 to 60 s), the sampling (1600 cells) and the open ends
+(0.9 U_mf, 2 v_t against a reflecting outlet).
 
 Writes validation/results/stability.md and stability.json and prints the
 table.  Run:
@@ -1090,15 +1094,25 @@ def matrix():
                                   "start": 0.5, "end": 1.0,
                                   "nParticle": 47746.0*500/n}],
                       checks=sediment_checks(early=False)))
+    # the filtered coupling (doc/scheme.md 5.2.1) on the same beds, 500
+    # parcels: every parcel's speed is checked (max_speed), no strays
+    for ps in (50, 500):
+        add(base_spec(name="Ps%g_filtered" % ps, group="coefficients",
+                      what="Ps = %g, stressInterpolation filtered, to 60 s"
+                      % ps,
+                      stress={"type": "HarrisCrighton", "Ps": ps,
+                              "alphaPacked": 0.7},
+                      cloud={"stressInterpolation": "filtered"},
+                      checks=sediment_checks(early=False) + [max_speed]))
     # ... and what the blend costs where the face force is right: problem 8
-    for force in ("sparse", "linear"):
+    for force in ("sparse", "linear", "filtered"):
         add(base_spec(name="sed_long_%s" % force, group="coefficients",
                       what="problem 8, stressInterpolation %s, 60 s" % force,
                       cloud={"stressInterpolation": force},
                       checks=sediment_checks(early=True)))
     # 1600 cells, 20 parcels per cell in the slug: the face force lets the
     # parcels gather into every other segment
-    for force in ("face", "sparse", "linear"):
+    for force in ("face", "sparse", "linear", "filtered"):
         add(base_spec(name="fine1600_%s" % force, group="sampling",
                       what="1600 cells, 16000 parcels, stressInterpolation "
                       "%s, 1 s" % force, cells=1600, endTime=1,
@@ -1200,8 +1214,8 @@ def matrix():
                       endTime=400, writeInterval=20,
                       checks=[davies_clear_small, at_rest, max_speed,
                               species_order]))
-    for tag, text, cloud in DAMPED:
-        damped_rows(add, tag, text, cloud)
+    for tag, text, cloud, group in DAMPED:
+        damped_rows(add, tag, text, cloud, group)
     open_end_rows(add)
     return M
 
@@ -1258,6 +1272,18 @@ def open_end_rows(add):
                      what="bed at 5 v_t (0.5 m/s), particles leave, "
                      "stressIterations %d, dt %g, 10 s" % (it, dt),
                      checks=[all_left]))
+    # the filtered coupling (doc/scheme.md 5.2.1) where the gas carries the
+    # bed
+    filtered = {"stressInterpolation": "filtered"}
+    add(bed_spec(name="bed0.9Umf_filtered", group=g, U=0.9*U_MF,
+                 cloud=filtered, what="bed at 0.9 U_mf, stressInterpolation "
+                 "filtered, 120 s",
+                 checks=[bed_balance, bed_surface, at_rest]))
+    add(bed_spec(name="bed2vt_reflect_filtered", group=g, U=0.2,
+                 endTime=100, writeInterval=10, cloud=filtered,
+                 what="bed at 2 v_t, particles reflect, stressInterpolation "
+                 "filtered, 100 s",
+                 checks=[packed_at_outlet, packed_bed_pressure]))
 
 
 # Collision damping on the hard cases (the rows "<name>_<tag>"): tag,
@@ -1266,17 +1292,20 @@ def open_end_rows(add):
 DAMPED = [
     ("damped", "damping relaxation (timeScale nonEquilibrium, e 0.9)",
      {"damping": {"type": "relaxation",
-                  "timeScale": {"type": "nonEquilibrium", "e": 0.9}}}),
+                  "timeScale": {"type": "nonEquilibrium", "e": 0.9}},
+      "damping"),
+    ("filtered", "stressInterpolation filtered",
+     {"stressInterpolation": "filtered"}, "filtered coupling"),
 ]
 
 
-def damped_rows(add, tag, text, cloud):
+def damped_rows(add, tag, text, cloud, group="damping"):
     """The matrix's hard cases with the cloudProperties entries cloud: the
     largest time steps that hold without damping (problem 8 at dt 0.5, the
     dispersed slug at dt 0.4 on 25 and 250 cells), free fall onto the wall
     (D = 0), a single parcel, and the polydisperse problems 9 and 10 (the
     fronts, the separated beds and their rest)."""
-    g = "damping"
+    g = group
 
     def w(what):
         return "%s, %s" % (what, text)
