@@ -1286,14 +1286,14 @@ def open_end_rows(add):
                  checks=[packed_at_outlet, packed_bed_pressure]))
 
 
-# Collision damping on the hard cases (the rows "<name>_<tag>"): tag,
-# description, cloudProperties entries.  Another setting (e.g. a new
-# default) is one more entry.
+# Collision damping and other settings on the hard cases (the rows
+# "<name>_<tag>"): tag, description, cloudProperties entries, group.
+# Another setting (e.g. a new default) is one more entry.
 DAMPED = [
     ("damped", "damping relaxation (timeScale nonEquilibrium, e 0.9)",
      {"damping": {"type": "relaxation",
-                  "timeScale": {"type": "nonEquilibrium", "e": 0.9}},
-      "damping"),
+                  "timeScale": {"type": "nonEquilibrium", "e": 0.9}}},
+     "damping"),
     ("filtered", "stressInterpolation filtered",
      {"stressInterpolation": "filtered"}, "filtered coupling"),
 ]
