@@ -175,6 +175,10 @@ CASES = [
         [("rho             1000;", "rho 1000; stressInterpolation filtered;"
           " filteredCoeffs { selfForceCap -1; }")],
         scope="filteredCoeffs", keyword="selfForceCap", values=[-1]),
+    bad("unknownDragVoidFraction", CP, [("rho             1000;",
+                                         "rho 1000; dragVoidFraction centred;")],
+        keyword="dragVoidFraction", values=["centred"],
+        valid=["upwind", "interpolated"]),
     bad("fusedParcelPassNotBool", CP, [("rho             1000;",
                                         "rho 1000; fusedParcelPass often;")],
         scope="fusedParcelPass", keyword="fusedParcelPass", values=["often"]),

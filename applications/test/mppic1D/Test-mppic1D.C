@@ -268,7 +268,7 @@ static void testDrag()
         scalar D;
         const label cell = 1;
         drag->correct(scalarField({0.5, eps, 0.9}));
-        drag->D(1, &r, &slip, &rhoG, &cell, &D);
+        drag->D(1, &r, &slip, &rhoG, &cell, nullptr, &D);
         const scalar ref = paperD(withRe);
         check
         (
@@ -284,7 +284,7 @@ static void testDrag()
         scalar D;
         const label cell = 0;
         drag->correct(scalarField(1, eps));
-        drag->D(1, &r, &slip, &rhoG, &cell, &D);
+        drag->D(1, &r, &slip, &rhoG, &cell, nullptr, &D);
         // D_s = 9 mu/(2 rho_s r^2) (90 1/s for table 1's 1 mm)
         const scalar Ds = 9*mu/(2*rhoS*sqr(scalar(r)));
         check("drag.Stokes", mag(D - Ds) < 1e-12*Ds,
@@ -298,7 +298,7 @@ static void testDrag()
         scalar D;
         const label cell = 0;
         drag->correct(scalarField(1, eps));
-        drag->D(1, &r, &slip, &rhoG, &cell, &D);
+        drag->D(1, &r, &slip, &rhoG, &cell, nullptr, &D);
         check("drag.constant", D == 1e20, "(D " + num(D) + ")");
         check("drag.none", !dragModel::New
         (

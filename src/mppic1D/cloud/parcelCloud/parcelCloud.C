@@ -28,6 +28,29 @@ Description
 #include "processorSums.H"
 #include "parcelTransfer.H"
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::mppic1D::parcelCloud::readDragVoidFraction
+(
+    const dictionary& cloudDict
+)
+{
+    // upwind: the paper's [33], the void fraction of the cell the parcel
+    // moves into; interpolated: between the two cells of its segment with
+    // the hat weights of x~ (doc/scheme.md 3.2)
+    const word v = cloudDict.getOrDefault<word>("dragVoidFraction", "upwind");
+    if (v != "upwind" && v != "interpolated")
+    {
+        FatalIOErrorInFunction(cloudDict)
+            << "dragVoidFraction " << v << " in " << cloudDict.name()
+            << " is not one of " << wordList({"upwind", "interpolated"})
+            << nl
+            << exit(FatalIOError);
+    }
+    return v == "interpolated";
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::mppic1D::parcelCloud::parcelCloud
@@ -61,6 +84,7 @@ Foam::mppic1D::parcelCloud::parcelCloud
     (
         cloudDict.getOrDefault<Switch>("fusedParcelPass", true)
     ),
+    interpolatedEps_(readDragVoidFraction(cloudDict)),
     gx_(gx),
     species_(particleSpecies::readAll(cloudDict)),
     drag_(dragModel::New(cloudDict.subDict("drag"), gasDict, rhoS_)),
@@ -257,7 +281,8 @@ void Foam::mppic1D::parcelCloud::selectParcelPass()
         parcels_.storeNumberPerParcel();
     }
 
-    const bool cellwise = !drag_->active() || drag_->cellwise();
+    const bool cellwise =
+        !drag_->active() || (drag_->cellwise() && !interpolatedEps_);
     const bool lawForm = !drag_->active() || drag_->law().available;
     fused_ = fusedRequested_ && cellwise && oneRadius && !leaving_;
     perParcelDrag_ =
@@ -266,9 +291,11 @@ void Foam::mppic1D::parcelCloud::selectParcelPass()
 
     // Why the drag is not per species and cell
     const char* perParcelWhy =
-        !cellwise
-      ? "the drag depends on the slip velocity"
-      : "radii vary within a species";
+        cellwise
+      ? "radii vary within a species"
+      : interpolatedEps_
+      ? "dragVoidFraction interpolated"
+      : "the drag depends on the slip velocity";
 
     Info<< "Parcel pass: ";
     if (fused_)

@@ -134,6 +134,14 @@ private:
         //- fusedParcelPass as asked for in cloudProperties
         const bool fusedRequested_;
 
+        //- dragVoidFraction of cloudDict (FatalIOError on another value)
+        static bool readDragVoidFraction(const dictionary& cloudDict);
+
+        //- dragVoidFraction interpolated: the drag's void-fraction factors
+        //  at x~ interpolated between the cells of its segment (hat
+        //  weights) in place of the upwind cell's [33]
+        const bool interpolatedEps_;
+
         //- Gravity along the column axis (signed, negative down) [m/s2]
         const scalar gx_;
 

@@ -54,7 +54,8 @@ void Foam::mppic1D::parcelCloud::provisionalChunk
         const simdKernels::dragInputs in
         {
             drag ? drag_->law() : dragLaw{false, 0, false, nullptr, nullptr, 0},
-            drag, gas.rhoGPadded().cdata(), gas.uFace().cdata(), dt
+            drag, gas.rhoGPadded().cdata(), gas.uFace().cdata(), dt,
+            interpolatedEps_
         };
         simdKernels::active().provisional
         (
@@ -84,16 +85,21 @@ void Foam::mppic1D::parcelCloud::provisionalChunk
         if (drag)
         {
             // [31] S-weighted density, [32] gas velocity, [33] upwind
-            // void fraction (the cell the parcel moves into)
+            // void fraction (the cell the parcel moves into), or that of
+            // the cells of the segment interpolated at w
             rhoG[j] = (1 - w[j])*rhoGPadded[k[j]] + w[j]*rhoGPadded[k[j] + 1];
-            epsCell[j] = v[j] > 0 ? k[j] + 1 : k[j];
+            epsCell[j] =
+                interpolatedEps_ ? k[j] : v[j] > 0 ? k[j] + 1 : k[j];
             uRel[j] = slip ? mag(uFace[k[j]] - v[j]) : 0;
         }
     }
 
     if (drag)
     {
-        drag_->D(m, r, uRel, rhoG, epsCell, D);
+        drag_->D
+        (
+            m, r, uRel, rhoG, epsCell, interpolatedEps_ ? w : nullptr, D
+        );
     }
 }
 
@@ -301,7 +307,7 @@ void Foam::mppic1D::parcelCloud::fusedSums
         {
             r = float(speciesRadius_[s]);
             drag_->D(N + 2, r.cdata(), cellSlip_.cdata(), gas.rhoGPadded().cdata(),
-                cellIndex_.cdata(), D.data());
+                cellIndex_.cdata(), nullptr, D.data());
             for (label c = 0; c < N + 2; ++c)
             {
                 // As parcelSums and moveParcels code them

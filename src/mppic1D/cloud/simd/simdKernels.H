@@ -78,6 +78,9 @@ struct simdKernels
         const scalar* rhoG;
         const scalar* uFace;
         scalar dt;
+
+        //- dragVoidFraction interpolated (else the upwind cell's [33])
+        bool interpolateEps;
     };
 
     //- The parcel update [35], [19] of parcels whose x~ segment, weight

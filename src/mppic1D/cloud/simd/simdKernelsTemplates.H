@@ -695,8 +695,9 @@ mppic1D_lane scalar lawD
 
 
 // D of m parcels of segments k, weights w (x~) whose segments lie in
-// kMin .. kMin + 1 (Few) or anywhere
-template<bool Few, bool PerRadius, bool Reynolds>
+// kMin .. kMin + 1 (Few) or anywhere; the void-fraction factors of the
+// upwind cell [33], or interpolated between the segment's cells (InterpEps)
+template<bool Few, bool PerRadius, bool Reynolds, bool InterpEps>
 mppic1D_lane void lawLoop
 (
     const label m,
@@ -739,8 +740,31 @@ mppic1D_lane void lawLoop
         const label kj = k[j];
         const label e = v[j] > 0 ? kj + 1 : kj;
         const bool hi = kj != kMin;
-        F1[j] = f1 ? entry<Few>(f1, e, kMin, f10, f11, f12) : 1;
-        F2[j] = Reynolds ? entry<Few>(f2, e, kMin, f20, f21, f22) : 0;
+        if (InterpEps)
+        {
+            const scalar wj = w[j];
+            F1[j] =
+                f1
+              ? dragLaw::interpolated
+                (
+                    entry<Few>(f1, kj, kMin, f10, f11, f12),
+                    entry<Few>(f1, kj + 1, kMin, f10, f11, f12), wj
+                )
+              : 1;
+            F2[j] =
+                Reynolds
+              ? dragLaw::interpolated
+                (
+                    entry<Few>(f2, kj, kMin, f20, f21, f22),
+                    entry<Few>(f2, kj + 1, kMin, f20, f21, f22), wj
+                )
+              : 0;
+        }
+        else
+        {
+            F1[j] = f1 ? entry<Few>(f1, e, kMin, f10, f11, f12) : 1;
+            F2[j] = Reynolds ? entry<Few>(f2, e, kMin, f20, f21, f22) : 0;
+        }
         rLo[j] = !Reynolds ? 0 : Few ? (hi ? r1 : r0) : rhoG[kj];
         rHi[j] = !Reynolds ? 0 : Few ? (hi ? r2 : r1) : rhoG[kj + 1];
         uG[j] = !Reynolds ? 0 : Few ? (hi ? g1 : g0) : uFace[kj];
@@ -775,14 +799,21 @@ mppic1D_lane void provisionalLoop
 {
     label kMin, kMax;
     segmentRange(m, k, kMin, kMax);
-    if (kMax - kMin <= 1)
+    #define callLawLoop(Few, Interp)                                         \
+        lawLoop<Few, PerRadius, Reynolds, Interp>                            \
+        (m, v, r, k, w, kMin, col.N, in, D)
+    const bool few = kMax - kMin <= 1;
+    if (in.interpolateEps)
     {
-        lawLoop<true, PerRadius, Reynolds>(m, v, r, k, w, kMin, col.N, in, D);
+        if (few) callLawLoop(true, true);
+        else callLawLoop(false, true);
     }
     else
     {
-        lawLoop<false, PerRadius, Reynolds>(m, v, r, k, w, kMin, col.N, in, D);
+        if (few) callLawLoop(true, false);
+        else callLawLoop(false, false);
     }
+    #undef callLawLoop
 }
 
 

@@ -252,6 +252,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
                     "cloudName", "rho", "restitution", "sortInterval",
                     "stressIterations", "packingTolerance",
                     "fusedParcelPass", "stressInterpolation", "filteredCoeffs",
+                    "dragVoidFraction",
                     "species",
                     "drag", "solidsStress", "damping", "injection"
                 }

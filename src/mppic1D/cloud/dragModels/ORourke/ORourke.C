@@ -84,9 +84,22 @@ void Foam::mppic1D::dragModels::ORourke::D
     const scalar* slip,
     const scalar* rhoG,
     const label* epsCell,
+    const scalar* epsWeight,
     scalar* D
 ) const
 {
+    // The void-fraction factors of the parcel's cell [33], or interpolated
+    auto factor = [&](const scalarField& f, const label i)
+    {
+        return
+            epsWeight
+          ? dragLaw::interpolated
+            (
+                f[epsCell[i]], f[epsCell[i] + 1], epsWeight[i]
+            )
+          : f[epsCell[i]];
+    };
+
     const scalar c = 4.5*muG_/rhoS_;
 
     if (ReynoldsTerm_)
@@ -98,8 +111,8 @@ void Foam::mppic1D::dragModels::ORourke::D
             D[i] =
                 dragLaw::rate
                 (
-                    dragLaw::stokesRate(c, r[i]), f1_[epsCell[i]],
-                    f2_[epsCell[i]], std::cbrt(Re*Re)
+                    dragLaw::stokesRate(c, r[i]), factor(f1_, i),
+                    factor(f2_, i), std::cbrt(Re*Re)
                 );
         }
     }
@@ -107,7 +120,7 @@ void Foam::mppic1D::dragModels::ORourke::D
     {
         for (label i = 0; i < n; ++i)
         {
-            D[i] = dragLaw::stokesRate(c, r[i])*f1_[epsCell[i]];
+            D[i] = dragLaw::stokesRate(c, r[i])*factor(f1_, i);
         }
     }
 }

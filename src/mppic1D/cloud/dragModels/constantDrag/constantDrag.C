@@ -57,6 +57,7 @@ void Foam::mppic1D::dragModels::constantDrag::D
     const scalar*,
     const scalar*,
     const label*,
+    const scalar*,
     scalar* D
 ) const
 {

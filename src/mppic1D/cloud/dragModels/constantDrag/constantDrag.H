@@ -92,6 +92,7 @@ public:
             const scalar* slip,
             const scalar* rhoG,
             const label* epsCell,
+            const scalar* epsWeight,
             scalar* D
         ) const;
 };

@@ -91,6 +91,19 @@ struct dragLaw
         }
 
         //- D = D_s (f1 + Re^(2/3) f2)
+        //- A per-cell factor (f1, f2) at weight w between the cells k
+        //  (lo) and k + 1 (hi) of a parcel's segment, for
+        //  dragVoidFraction interpolated (in place of the upwind cell's)
+        mppic1D_dragInline static scalar interpolated
+        (
+            const scalar lo,
+            const scalar hi,
+            const scalar w
+        )
+        {
+            return (1 - w)*lo + w*hi;
+        }
+
         mppic1D_dragInline static scalar rate
         (
             const scalar Ds,

@@ -153,7 +153,9 @@ public:
 
         //- Drag function of n parcels: radius r, slip |u_G - v|, gas density
         //  rhoG at the parcel, and the cell whose void fraction applies
-        //  ([33]: an index into the list given to correct)
+        //  ([33]: an index into the list given to correct); with epsWeight
+        //  (not null) the factors of the cells epsCell and epsCell + 1 at
+        //  that weight (dragLaw::interpolated)
         virtual void D
         (
             const label n,
@@ -161,6 +163,7 @@ public:
             const scalar* slip,
             const scalar* rhoG,
             const label* epsCell,
+            const scalar* epsWeight,
             scalar* D
         ) const = 0;
 };

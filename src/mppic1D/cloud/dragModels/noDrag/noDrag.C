@@ -55,6 +55,7 @@ void Foam::mppic1D::dragModels::noDrag::D
     const scalar*,
     const scalar*,
     const label*,
+    const scalar*,
     scalar* D
 ) const
 {

@@ -1,0 +1,134 @@
+"""dragVoidFraction interpolated (doc/scheme.md 3.2): the drag's
+void-fraction factors at the parcel's hat weights in place of the upwind
+cell's [33].
+
+- one formula on every path: problem 8 to 5 s with the per-parcel drag
+  kernels (forced to each instruction-set path) writes files
+  byte-identical to the scalar two passes (fusedParcelPass false): without
+  the Re term every path evaluates the same elementwise operations;
+- the default stays the paper's: dragVoidFraction upwind written out
+  gives files byte-identical to a case without the keyword;
+- problem 8 to 60 s: every parcel below 1e-4 m/s, the lone parcels above
+  the bed included (no stray allowed: stability.max_speed), the wall-cell
+  theta within 0.5% and the theta = 0.35 level within one cell of the
+  hat-sampled static profile (stability.static_bed);
+- the liquid bed at 0.6 v_t (validation/liquidFluidizedBed.py, 20 s):
+  the uniform zone within 0.5% of the drift-flux theta_u, the issue's
+  tolerance (upwind: 4.6-5.0%, reported as a failure there), the cells
+  above the distributor within 1% of the ODE's (upwind: 20-46%) and the
+  expanded height within 1% of the ODE's.
+Bad input is in tests/test_badInput.py.
+"""
+import filecmp
+import os
+import shutil
+
+import testlib
+from testlib import check
+import stability
+
+ROOT = os.path.join(testlib.SCRATCH, "dragVoidFraction")
+INTERP = {"dragVoidFraction": "interpolated"}
+
+
+def same_tree(a, b):
+    """The written files of case a (time directories after 0, logs aside)
+    that case b lacks or writes differently; a list naming "no files" if
+    there are none to compare."""
+    diff, n = [], 0
+    for t in os.listdir(a):
+        try:
+            if float(t) <= 0:
+                continue
+        except ValueError:
+            continue
+        for d, _, files in os.walk(os.path.join(a, t)):
+            for f in files:
+                pa = os.path.join(d, f)
+                pb = os.path.join(b, os.path.relpath(pa, a))
+                n += 1
+                if not (os.path.exists(pb)
+                        and filecmp.cmp(pa, pb, shallow=False)):
+                    diff.append(os.path.relpath(pa, a))
+    return diff if n else ["no files"]
+
+
+def five_seconds(name, cloud, env=None, skip_unavailable=False):
+    spec = stability.base_spec(name=name, cloud=cloud, endTime=5,
+                               writeInterval=1)
+    case = stability.make_case(spec, root=ROOT)
+    rc, _, log = stability.run_solver(case, env=env)
+    if rc != 0 and skip_unavailable and (
+            "cannot run that instruction-set path" in log
+            or "not a path of this library" in log):
+        print("SKIP: dragEps.%s this processor or library has no such path "
+              "(not counted)" % name, flush=True)
+        return None
+    check("dragEps.%s.runs" % name, rc == 0, "(exit %d)" % rc)
+    return case
+
+
+def paths():
+    two = five_seconds("twoPass", dict(INTERP, fusedParcelPass=False))
+    for path in ("avx512", "avx2", "sse2", "neon", "scalar"):
+        env = dict(os.environ, MPPIC_SIMD=path)
+        case = five_seconds("kernels_" + path, INTERP, env,
+                            skip_unavailable=True)
+        if case is None:
+            continue
+        d = same_tree(two, case)
+        check("dragEps.kernels.%s" % path, not d,
+              "%d written files differ from the scalar two passes' (of "
+              "the 5 written times)%s"
+              % (len(d), (": " + ", ".join(d[:3])) if d else ""))
+
+
+def default_unchanged():
+    a = five_seconds("noKeyword", {})
+    b = five_seconds("upwind", {"dragVoidFraction": "upwind"})
+    d = same_tree(a, b)
+    check("dragEps.upwindIsDefault", not d,
+          "%d written files differ from the case without the keyword" % len(d))
+
+
+def bed():
+    spec = stability.base_spec(name="problem8", cloud=INTERP,
+                               checks=[stability.static_bed,
+                                       stability.max_speed])
+    res = stability.run_one(spec, root=ROOT)
+    check("dragEps.problem8.runs", res["outcome"] == "holds", res["outcome"])
+    for a in res["analytic"]:
+        check("dragEps.problem8.%s" % a["label"], a["ok"], a["text"])
+
+
+def liquid_bed():
+    import caselib
+    import liquidFluidizedBed as L
+    U = 0.6*L.VT
+    case = caselib.copy_case(L.TUTORIAL, "dragEps_liquid0.6")
+    caselib.set_entries(os.path.join(case, "constant", "gasProperties"),
+                        {"columnEnds/bottom/superficialVelocity":
+                         "constant %.17g" % U})
+    caselib.add_entries(os.path.join(case, "constant", "cloudProperties"),
+                        INTERP)
+    caselib.run(case, "blockMesh")
+    caselib.run(case, "mppicDenseFoam")
+    _, b, c = L.evaluate(case, U)
+    check("dragEps.liquid0.6vt.zone", c["zone_err"] is not None
+          and c["zone_err"] <= 5e-3,
+          "max |theta/theta_u - 1| %.3f%% over %d cells (tol 0.5%%)"
+          % (100*c["zone_err"], c["zone_cells"]))
+    check("dragEps.liquid0.6vt.distributor", c["distributor_err"] <= 1e-2,
+          "cells above the distributor within %.2f%% of the ODE (tol 1%%)"
+          % (100*c["distributor_err"]))
+    check("dragEps.liquid0.6vt.height", abs(c["height_err"]) <= 1e-2,
+          "height %+.3f%% of the ODE's (tol 1%%)" % (100*c["height_err"]))
+
+
+if __name__ == "__main__":
+    shutil.rmtree(ROOT, ignore_errors=True)
+    paths()
+    default_unchanged()
+    bed()
+    liquid_bed()
+    testlib.finish()
