@@ -102,17 +102,9 @@ def bed():
 
 
 def liquid_bed():
-    import caselib
     import liquidFluidizedBed as L
     U = 0.6*L.VT
-    case = caselib.copy_case(L.TUTORIAL, "dragEps_liquid0.6")
-    caselib.set_entries(os.path.join(case, "constant", "gasProperties"),
-                        {"columnEnds/bottom/superficialVelocity":
-                         "constant %.17g" % U})
-    caselib.add_entries(os.path.join(case, "constant", "cloudProperties"),
-                        INTERP)
-    caselib.run(case, "blockMesh")
-    caselib.run(case, "mppicDenseFoam")
+    case, _ = L.run_case(U, "dragEps_liquid0.6", cloud=INTERP)
     _, b, c = L.evaluate(case, U)
     check("dragEps.liquid0.6vt.zone", c["zone_err"] is not None
           and c["zone_err"] <= 5e-3,

@@ -114,7 +114,10 @@ def compare(m, b):
     return out
 
 
-def run_case(U, name, endTime=None, parcels=None, tutorial="fluidizationCurve"):
+def run_case(U, name, endTime=None, parcels=None, tutorial="fluidizationCurve",
+             cloud=None):
+    """The tutorial at inlet velocity U, run; cloud: cloudProperties entries
+    added to the tutorial's."""
     case = caselib.copy_case(tutorial, name)
     caselib.set_entries(os.path.join(case, "constant", "gasProperties"),
                         {"columnEnds/bottom/superficialVelocity":
@@ -125,6 +128,9 @@ def run_case(U, name, endTime=None, parcels=None, tutorial="fluidizationCurve"):
     if parcels is not None:
         caselib.set_entries(os.path.join(case, "constant", "cloudProperties"),
                             {"injection/bed/nParcels": parcels})
+    if cloud:
+        caselib.add_entries(os.path.join(case, "constant", "cloudProperties"),
+                            cloud)
     caselib.run(case, "blockMesh")
     wall = caselib.run(case, "mppicDenseFoam")
     return case, wall

@@ -70,8 +70,9 @@ def measure(case, t=None):
     return fc.measure(case, t, MEDIUM, STRESS, P_OUT, V)
 
 
-def run_case(U, name, endTime=None, parcels=None):
-    return fc.run_case(U, name, endTime, parcels, tutorial=TUTORIAL)
+def run_case(U, name, endTime=None, parcels=None, cloud=None):
+    return fc.run_case(U, name, endTime, parcels, tutorial=TUTORIAL,
+                       cloud=cloud)
 
 
 def evaluate(case, U):

@@ -105,18 +105,6 @@ void Foam::mppic1D::gridSystem::assemble
     const scalarField& p0 = p0_;
     const scalarField& t0 = tau0_;
 
-    // System rows: gas continuity [14] and particle continuity [39]
-    Field<tensor2D>& L = system_.lower();
-    Field<tensor2D>& D = system_.diag();
-    Field<tensor2D>& U = system_.upper();
-    Field<vector2D>& R = system_.source();
-    L = Zero;
-    U = Zero;
-    D = tensor2D::I;
-    forAll(R, i)
-    {
-        R[i] = vector2D(a[i], sums.thetaTilde[i]);
-    }
 
     // The face coefficients, face by face without a dependence between
     // faces (a loop the compiler vectorises). Every division is by a
@@ -255,6 +243,19 @@ void Foam::mppic1D::gridSystem::assemble
         return;
     }
     facesFor(yes());
+
+    // System rows: gas continuity [14] and particle continuity [39]
+    Field<tensor2D>& L = system_.lower();
+    Field<tensor2D>& D = system_.diag();
+    Field<tensor2D>& U = system_.upper();
+    Field<vector2D>& R = system_.source();
+    L = Zero;
+    U = Zero;
+    D = tensor2D::I;
+    forAll(R, i)
+    {
+        R[i] = vector2D(a[i], sums.thetaTilde[i]);
+    }
 
     // Face k is the upper face of cell l and the lower face of cell k
     for (label k = 1; k < N; ++k)
@@ -546,7 +547,7 @@ void Foam::mppic1D::gridSystem::backSubstitute
         }
 
         uGas[k] = gasActive ? Mnew[k]/(0.5*(a[l] + a[k])) : 0;
-        acc[k] = acceleration(k, thetaF_[k]);
+        acc[k] = acceleration(k, filtered_ ? 0 : thetaF_[k]);
     }
 
     // End half cells: u~_G = M_e^{n+1}/a_c^n (0 at a wall), gradients of
@@ -565,13 +566,13 @@ void Foam::mppic1D::gridSystem::backSubstitute
             gas.ends()[side].open()
           ? Mnew[endSeg[side]]/a[endCell[side]]
           : 0;
-        acc[endSeg[side]] = acceleration(f, thf);
+        acc[endSeg[side]] = acceleration(f, filtered_ ? 0 : thf);
     }
 
-    // The filtered stress force (section 5.2.1): segment k (the end half
-    // segments as their neighbours 1 and N-1) feels the stress
-    // accelerations of faces k-1, k, k+1 over theta*, with the pressure
-    // gradient of its own face
+    // The filtered stress force (section 5.2.1), added to the pressure
+    // gradient's acceleration above: segment k (the end half segments as
+    // their neighbours 1 and N-1) feels the stress accelerations of faces
+    // k-1, k, k+1 over theta*
     if (filtered_)
     {
         scalarField aS(N + 1, Zero);
@@ -583,15 +584,12 @@ void Foam::mppic1D::gridSystem::backSubstitute
         for (label k = 0; k <= N; ++k)
         {
             const label kW = min(max(k, label(1)), N - 1);
-            const label f = kW == k ? k : nextFace[k == 0 ? 0 : 1];
             scalar w[3];
             interpolation.segmentWeights(kW, N, w);
-            scalar aStress = 0;
             for (label o = -1; o <= 1; ++o)
             {
-                if (w[o + 1] > 0) aStress += w[o + 1]*aS[kW + o];
+                if (w[o + 1] > 0) acc[k] += w[o + 1]*aS[kW + o];
             }
-            acc[k] = gx - (pTilde_[f] - pTilde_[f - 1])/(h[f]*rhoS) + aStress;
         }
     }
 

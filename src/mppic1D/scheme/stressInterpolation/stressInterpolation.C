@@ -147,8 +147,8 @@ void Foam::mppic1D::stressInterpolation::segmentWeights
 {
     // A weight on a face beyond the first or last interior face goes to
     // that face, so the weights of every segment add up to 1
-    scalar w3[3];
-    filterWeights(w3);
+    const scalar g = filterResponse_;
+    const scalar w3[3] = {0.25*(1 - g), 0.5*(1 + g), 0.25*(1 - g)};
     w[0] = w[1] = w[2] = 0;
     for (label o = -1; o <= 1; ++o)
     {

@@ -123,17 +123,9 @@ public:
             return stressActive && method_ == method::filtered;
         }
 
-        //- The weights of faces k-1, k, k+1 on a parcel of segment k
-        //  whose neighbour faces all exist (filtered)
-        void filterWeights(scalar w[3]) const
-        {
-            const scalar g = filterResponse_;
-            w[0] = w[2] = 0.25*(1 - g);
-            w[1] = 0.5*(1 + g);
-        }
-
-        //- The weights of segment k (1 .. N-1) on faces k-1, k, k+1,
-        //  those beyond face 1 or N-1 folded onto it
+        //- The weights of segment k (1 .. N-1) on faces k-1, k, k+1:
+        //  ((1-g)/4, (1+g)/2, (1-g)/4), those beyond face 1 or N-1 folded
+        //  onto it
         void segmentWeights(const label k, const label N, scalar w[3]) const;
 
         //- filtered: 1/theta* per face (0 at the walls and where both
