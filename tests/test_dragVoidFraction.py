@@ -12,11 +12,8 @@ cell's [33].
   the bed included (no stray allowed: stability.max_speed), the wall-cell
   theta within 0.5% and the theta = 0.35 level within one cell of the
   hat-sampled static profile (stability.static_bed);
-- the liquid bed at 0.6 v_t (validation/liquidFluidizedBed.py, 20 s):
-  the uniform zone within 0.5% of the drift-flux theta_u, the issue's
-  tolerance (upwind: 4.6-5.0%, reported as a failure there), the cells
-  above the distributor within 1% of the ODE's (upwind: 20-46%) and the
-  expanded height within 1% of the ODE's.
+The liquid bed, whose tutorial uses dragVoidFraction interpolated, is in
+tests/test_liquidFluidizedBed.py.
 Bad input is in tests/test_badInput.py.
 """
 import filecmp
@@ -101,26 +98,9 @@ def bed():
         check("dragEps.problem8.%s" % a["label"], a["ok"], a["text"])
 
 
-def liquid_bed():
-    import liquidFluidizedBed as L
-    U = 0.6*L.VT
-    case, _ = L.run_case(U, "dragEps_liquid0.6", cloud=INTERP)
-    _, b, c = L.evaluate(case, U)
-    check("dragEps.liquid0.6vt.zone", c["zone_err"] is not None
-          and c["zone_err"] <= 5e-3,
-          "max |theta/theta_u - 1| %.3f%% over %d cells (tol 0.5%%)"
-          % (100*c["zone_err"], c["zone_cells"]))
-    check("dragEps.liquid0.6vt.distributor", c["distributor_err"] <= 1e-2,
-          "cells above the distributor within %.2f%% of the ODE (tol 1%%)"
-          % (100*c["distributor_err"]))
-    check("dragEps.liquid0.6vt.height", abs(c["height_err"]) <= 1e-2,
-          "height %+.3f%% of the ODE's (tol 1%%)" % (100*c["height_err"]))
-
-
 if __name__ == "__main__":
     shutil.rmtree(ROOT, ignore_errors=True)
     paths()
     default_unchanged()
     bed()
-    liquid_bed()
     testlib.finish()

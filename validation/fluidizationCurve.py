@@ -48,14 +48,15 @@ US = [0.0, 1e-4, 2e-4, 3e-4, 4e-4, 5e-4, 6e-4, 7e-4, 8.5e-4]
 
 
 def reference(U, inventory=V, r=R, medium=MEDIUM, stress=STRESS, gas=GAS,
-              p_out=P_OUT):
+              p_out=P_OUT, column_length=1.0):
     """Steady bed of the velocity inlet: the mass flux U rho_G at the
     distributor's own pressure (fixed point on p(0)); the table-1 bed of
     this tutorial unless told otherwise."""
     rho_in = gas.rho_ref
     for _ in range(4):
         b = fz.steady_bed(U, inventory, r, medium, stress, gas=gas,
-                          p_out=p_out, rho_in=rho_in)
+                          column_length=column_length, p_out=p_out,
+                          rho_in=rho_in)
         rho_in = gas.rho(b.p0)
     return b
 
@@ -64,7 +65,7 @@ def measure(case, t=None, medium=MEDIUM, stress=STRESS, p_out=P_OUT,
             inventory=V):
     """What the solver wrote at time t (default the last): cell centres and
     faces, theta, p, the distributor pressure p_in and the pressure drop
-    (uniform cells of a 1 m column)."""
+    (uniform cells from x = 0)."""
     t = float(foamio.times(case)[-1]) if t is None else t
     x, th = foamio.profile(case, t)
     td = os.path.join(case, foamio.time_dir(case, t))
@@ -72,7 +73,7 @@ def measure(case, t=None, medium=MEDIUM, stress=STRESS, p_out=P_OUT,
     p = foamio.read_field(os.path.join(td, "p"), n)
     rhoG = foamio.read_field(os.path.join(td, "rho.air"), n)
     a = foamio.read_field(os.path.join(td, "alphaRho.air"), n)
-    dx = np.full(n, 1.0/n)
+    dx = np.full(n, (x[0] + x[-1])/n)
     xf = np.concatenate([[0.0], np.cumsum(dx)])
     g = medium.g
     # Parcels of the distributor's half cell (segment 0) and of segment 1
@@ -115,10 +116,13 @@ def compare(m, b):
 
 
 def run_case(U, name, endTime=None, parcels=None, tutorial="fluidizationCurve",
-             cloud=None):
+             cloud=None, mesh=None):
     """The tutorial at inlet velocity U, run; cloud: cloudProperties entries
-    added to the tutorial's."""
+    added to the tutorial's; mesh: blockMeshDict entries changed."""
     case = caselib.copy_case(tutorial, name)
+    if mesh:
+        caselib.set_entries(os.path.join(case, "system", "blockMeshDict"),
+                            mesh)
     caselib.set_entries(os.path.join(case, "constant", "gasProperties"),
                         {"columnEnds/bottom/superficialVelocity":
                          "constant %.17g" % U})

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """A step in the inlet velocity of the liquid-fluidized bed (issue 13):
 tutorials/liquidFluidizedBed (glass beads in water, drag [6] with the Re
-term, P_s 50 Pa, 100 cells, 3000 parcels, dt 1e-3 s) settles at U1 for
+term, P_s 50 Pa, dt 1e-3 s) on 100 cells with the paper's face stress
+force and upwind drag void fraction [33] (STEP_MESH, STEP_CLOUD: see
+there why not the tutorial's 200 cells and filtered stress) settles at U1 for
 T_STEP s, then the inlet's superficialVelocity (a `table` Function1 of
 time, one time step from U1 to U2) drops to U2 and the run continues,
 written every WRITE s.
@@ -54,6 +56,16 @@ MEDIUM, R = fz.WATER_GLASS, fz.LIQUID_RADIUS
 #: so that the bed is several front widths tall
 V = 2.0*fz.LIQUID_INVENTORY
 VT = fz.terminal_velocity(R, MEDIUM)
+#: the tutorial's mesh and coupling changed for the step: on its 200 cells,
+#: with the filtered stress force and the interpolated drag void fraction,
+#: the suspension that falls after the step locks into alternating full
+#: and empty segments (the face stress's null space, doc/scheme.md 7.2:
+#: segment theta 0.53 / 0.00 with every cell near 0.3), held by the gas's
+#: interstitial velocity through the full ones, and the fronts stop (fit
+#: 75-90% slow, also at dt/4 and with collision damping); on 100 cells with
+#: the paper's coupling the falling suspension stays uniform
+STEP_MESH = {"nCells": 100}
+STEP_CLOUD = {"stressInterpolation": "face", "dragVoidFraction": "upwind"}
 #: (U1, U2) as fractions of v_t
 STEPS = [(0.4, 0.2), (0.3, 0.2)]
 #: steps reported, not asserted: in the weak shock 0.330 -> 0.410 the
@@ -92,12 +104,17 @@ def run_step(case, f1, f2):
     end = T_STEP + pred.t_meet + AFTER
     dt = set_step(case, U1, U2, T_STEP, end)
     inject = os.path.join(case, "constant", "cloudProperties")
+    mesh = os.path.join(case, "system", "blockMeshDict")
     alpha = float(caselib.get_entry(inject, "injection/bed/alpha"))
     n = float(caselib.get_entry(inject, "injection/bed/nParcels"))
-    # the tutorial's parcel size and initial theta, over a taller layer
-    caselib.set_entries(inject, {"injection/bed/end": "%.17g" % (V/alpha),
-                                 "injection/bed/nParcels":
-                                 int(round(n*V/fz.LIQUID_INVENTORY))})
+    cells = float(caselib.get_entry(mesh, "nCells"))
+    caselib.set_entries(mesh, STEP_MESH)
+    # the tutorial's parcels per cell and initial theta, over a taller layer
+    caselib.set_entries(inject, dict(
+        STEP_CLOUD, **{"injection/bed/end": "%.17g" % (V/alpha),
+                       "injection/bed/nParcels":
+                       int(round(n*V/fz.LIQUID_INVENTORY
+                                 * STEP_MESH["nCells"]/cells))}))
     control = os.path.join(case, "system", "controlDict")
     # settle (one write at the step), then restart written every WRITE s
     caselib.set_entries(control, {"endTime": T_STEP, "writeInterval": T_STEP})
