@@ -280,10 +280,11 @@ def test_uniform_zone_stability():
         check(f"unstable without a stress, {frac} v_t",
               fz.uniform_zone_growth_rate(U, np.pi / 0.01, LR, LM, NoStress()) > 0)
     # the liquid bed's Ps 50 Pa holds it stable at the grid scale of its
-    # tutorial (dx 1 cm) up to 0.8 v_t
-    for frac in (0.2, 0.4, 0.6, 0.8):
-        g = fz.uniform_zone_growth_rate(frac * vt, np.pi / 0.01, LR, LM, fz.LIQUID_BED_STRESS)
-        check(f"liquid bed stable at k = pi/dx, {frac} v_t", g < 0, f"{g:.4g} 1/s")
+    # tutorial (dx 5 mm) and of the paper's coarser grids up to 0.8 v_t
+    for frac, dx in ((0.2, 0.005), (0.4, 0.005), (0.6, 0.005), (0.8, 0.005),
+                     (0.4, 0.01), (0.8, 0.01)):
+        g = fz.uniform_zone_growth_rate(frac * vt, np.pi / dx, LR, LM, fz.LIQUID_BED_STRESS)
+        check(f"liquid bed stable at k = pi/dx, dx {dx}, {frac} v_t", g < 0, f"{g:.4g} 1/s")
 
 
 def test_input():
