@@ -158,11 +158,16 @@ def main():
         c = compare(m, b)
         meas.append(m); refs.append(b); cmps.append(c); walls.append(wall)
         label = "U %.3g mm/s" % (1e3*U)
-        rows.append(caselib.row(P, "dp vs W - tau_in (own stress) [Pa]", label,
-                                fz.CURVE_MEDIUM.rho_s*MEDIUM.g*MEDIUM.buoyancy*V - m["tau_in"],
-                                None, m["dp"], wall))
-        rows.append(caselib.row(P, "dp vs ODE W - tau(0) [Pa]", label, b.dp_bed,
-                                None, m["dp"]))
+        if U > 0:
+            rows.append(caselib.row(P, "dp vs W - tau_in (own stress) [Pa]", label,
+                                    b.W - m["tau_in"], None, m["dp"], wall))
+            rows.append(caselib.row(P, "dp vs ODE W - tau(0) [Pa]", label,
+                                    b.dp_bed, None, m["dp"]))
+        else:
+            # no flow: both sides of the balance are zero, so the row is
+            # the pressure drop against the bed weight it would carry
+            rows.append(caselib.row(P, "dp/W (no flow: 0)", label, None, None,
+                                    m["dp"]/b.W, wall))
         if c["zone_err"] is not None:
             zone = np.mean(m["theta"][:3])
             rows.append(caselib.row(P, "theta uniform zone", label,
