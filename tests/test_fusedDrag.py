@@ -3,12 +3,13 @@ two-pass scheme, on every instruction-set path.
 
 Where D depends on the slip velocity (ORourke with ReynoldsTerm true) or
 the radii vary within a species (radiusRange), the parcel stages evaluate
-D per parcel in the vector kernels (simdKernels::provisional and
-moveDragged), the sums and then the move; fusedParcelPass false keeps the
-scalar two passes, the reference. Re^(2/3) is std::cbrt(Re^2) there and
-dragLaw::twoThirdsPower (Newton steps, within a few ulp) in the kernels,
-so the two differ by round-off amplified over the steps; with no Re term
-nothing differs and the runs must be identical to the last bit.
+D per parcel in the vector kernels (simdKernels::provisional,
+dragFaceSums and moveDragged), the sums and then the move with the D of
+the sums; fusedParcelPass false keeps the scalar two passes, the
+reference. Re^(2/3) is std::cbrt(Re^2) there and dragLaw::twoThirdsPower
+(Newton steps, within a few ulp) in the kernels, and the kernels add the
+face sums of a chunk in eight lanes where the two passes add parcel by
+parcel, so the two differ by round-off amplified over the steps.
 
 Cases (granular sedimentation, problem 8, 50 cells): the Re^(2/3) term
 (500 parcels: chunks over many segments, the kernels' reading path),
@@ -21,8 +22,7 @@ cannot run, or the library lacks, prints SKIP and is not counted):
 - the log names the pass (fused kernels, drag per parcel, and why);
 - theta, eps rho_G, M and p at the end time, and every parcel's position
   and velocity, within 1e-9 of the two-pass run (relative to the largest
-  value of each; positions relative to the 1 m column); without the Re
-  term every written file equals the two-pass run's, bitwise;
+  value of each; positions relative to the 1 m column);
 - every vector path's written files equal the scalar path's, bitwise.
 
 And the Re case on 2 ranks (fused against two passes, 1e-9) and its
@@ -62,15 +62,13 @@ def radius_range(cp):
 
 
 CASES = [
-    # name, edits, end time, why the drag is per parcel, bitwise
-    ("reynolds", [reynolds], 1.0, "the drag depends on the slip velocity",
-     False),
+    # name, edits, end time, why the drag is per parcel
+    ("reynolds", [reynolds], 1.0, "the drag depends on the slip velocity"),
     ("reynoldsDense", [reynolds, dense], 0.2,
-     "the drag depends on the slip velocity", False),
-    ("radiusRange", [radius_range], 1.0, "radii vary within a species",
-     True),
+     "the drag depends on the slip velocity"),
+    ("radiusRange", [radius_range], 1.0, "radii vary within a species"),
     ("radiusRangeReynolds", [radius_range, reynolds], 0.5,
-     "the drag depends on the slip velocity", False),
+     "the drag depends on the slip velocity"),
 ]
 
 
@@ -147,7 +145,7 @@ def describe(worst):
 
 def main():
     reference = {}
-    for name, edits, end, why, bitwise in CASES:
+    for name, edits, end, why in CASES:
         two = prepare(name + "_two", edits, end, fused=False)
         rc, out = solve(two)
         check("fusedDrag.%s.twoPass" % name, rc == 0 and pass_line(out)
@@ -175,14 +173,6 @@ def main():
                   max(worst.values()) < 1e-9,
                   "(against fusedParcelPass false at %g s: %s; want < 1e-9)"
                   % (end, describe(worst)))
-            if bitwise:
-                ref, got = outputs(two), outputs(case)
-                differ = sorted(f for f in set(ref) | set(got)
-                                if ref.get(f) != got.get(f))
-                check("fusedDrag.%s.%s.twoPassBitwise" % (name, path),
-                      len(ref) > 0 and not differ,
-                      "(no Re term: %d of %d files differ from"
-                      " fusedParcelPass false's)" % (len(differ), len(ref)))
             if path == "scalar":
                 scalar = outputs(case)
             elif scalar is not None:

@@ -404,6 +404,10 @@ void Foam::mppic1D::parcelCloud::formSums
     {
         fusedSums(gas, dt, sums);
     }
+    else if (perParcelDrag_)
+    {
+        draggedSums(gas, dt, sums);
+    }
     else
     {
         twoPassSums(gas, dt, sums);

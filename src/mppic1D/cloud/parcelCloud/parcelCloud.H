@@ -46,7 +46,8 @@ Description
     Where D depends on the slip velocity or the radii vary within a
     species, D at the next x~ takes the theta^{n+1} and rho_G^{n+1} of all
     parcels: the fused pass's kernels then evaluate the drag per parcel in
-    two passes, the sums and the move, each a vector loop a chunk.
+    two passes, the sums and the move, each a vector loop a chunk; the
+    sums keep each parcel's D for the move.
 
 Usage
     constant/cloudProperties: the keywords of mppicColumn.H that describe
@@ -195,6 +196,10 @@ private:
             //  theta^{n+1} [33] and rho_G^{n+1} [31] of all parcels
             bool perParcelDrag_;
 
+            //- With perParcelDrag_: each parcel's D [6] at its x~, formed by
+            //  draggedSums for the move of the same step
+            scalarField parcelD_;
+
             //- True when nParticle is read per parcel (it varies within
             //  a species; parcelArrays then holds it per parcel on every
             //  processor); otherwise speciesVolume_ holds each parcel's
@@ -299,7 +304,26 @@ private:
                 const parcelForcing& forcing
             );
 
-            //- twoPassMove in the vector kernels (perParcelDrag_)
+            //- Volumes of parcels p0 .. p0 + m - 1 (parcelArrays::volume),
+            //  without reading the parcels where all share one
+            void parcelVolumes
+            (
+                const label p0,
+                const label m,
+                scalar* vol
+            ) const;
+
+            //- twoPassSums in the vector kernels (perParcelDrag_): the
+            //  face sums in lanes, each parcel's D kept for the move
+            void draggedSums
+            (
+                const columnGas& gas,
+                const scalar dt,
+                parcelSums& sums
+            );
+
+            //- twoPassMove in the vector kernels (perParcelDrag_), with the
+            //  D of draggedSums
             void draggedMove
             (
                 const columnGas& gas,

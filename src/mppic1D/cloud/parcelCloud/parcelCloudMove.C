@@ -20,7 +20,7 @@ Description
     theta^{n+1} [23]. Parcels beyond an end they leave through (section
     4.5) are removed and counted. draggedMove is the same update in the
     vector kernels (simdKernels::moveDragged), for the drag per parcel
-    (section 6.2). Equation numbers [n] are those of Andrews & O'Rourke
+    (section 6.2), with the D that draggedSums kept. Equation numbers [n] are those of Andrews & O'Rourke
     (1996).
 
 \*---------------------------------------------------------------------------*/
@@ -182,32 +182,37 @@ void Foam::mppic1D::parcelCloud::draggedMove
         forcing.uGas.cdata(), dt, restitution_, drag_->active()
     };
 
+    // The segment of x~ again, as the sums had it (the drag: not formed)
+    const simdKernels::dragInputs locate
+    {
+        dragLaw{false, 0, false, nullptr, nullptr, 0}, false, nullptr,
+        nullptr, dt, false
+    };
+    const scalar* D = parcelD_.cdata();
+
     padTheta_ = 0;
     thetaRunSum thetaNew(padTheta_);
     label seg[chunkSize], kNew[chunkSize];
-    scalar w[chunkSize], D[chunkSize], wNew[chunkSize], vol[chunkSize];
-    float r[chunkSize];
+    scalar w[chunkSize], wNew[chunkSize], vol[chunkSize];
     scalar vMax[8] = {0, 0, 0, 0, 0, 0, 0, 0};
 
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
-        // Segment and drag of x~ again, as the sums had them
+        // Segment of x~, and the D of draggedSums
         const label m = min(label(chunkSize), n - p0);
-        provisionalChunk
+        kernels.provisional
         (
-            gas, m, x + p0, v + p0, parcels_.radii(p0, m, r), dt, seg, w, D
+            kernel.uniform(), m, x + p0, v + p0, nullptr, locate, seg, w,
+            nullptr
         );
         kernels.moveDragged
         (
-            kernel.uniform(), m, x + p0, v + p0, seg, w, D, in, kNew, wNew,
-            vMax
+            kernel.uniform(), m, x + p0, v + p0, seg, w, D + p0, in, kNew,
+            wNew, vMax
         );
 
         // theta^{n+1} [23] for the next step
-        for (label j = 0; j < m; ++j)
-        {
-            vol[j] = parcels_.volume(p0 + j);
-        }
+        parcelVolumes(p0, m, vol);
         thetaNew.add(m, kNew, wNew, vol);
     }
     thetaNew.finish();

@@ -17,7 +17,7 @@ Description
     The parcel sums at the provisional positions x~ [24] that the grid
     system takes (parcelSums.H; doc/scheme.md sections 3.2 and 3.4), by
     either parcel pass: two passes locate every parcel's x~ and its drag
-    [6], [31]-[33] here; the fused pass has summed the parcels at x~ by
+    [6], [31]-[33] here (draggedSums: in the vector kernels, in lanes); the fused pass has summed the parcels at x~ by
     species, segment and sign of v during the last move (nextSums_), and
     fusedSums forms the face sums from those with the drag per species and
     cell. Equation numbers [n] are those of Andrews & O'Rourke (1996).
@@ -30,6 +30,10 @@ Description
 #include "parcelCloud.H"
 #include "processorSums.H"
 #include "simdKernels.H"
+#include "simdLanes.H"
+#include "thetaRunSum.H"
+#include "segmentSpan.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -181,11 +185,11 @@ void Foam::mppic1D::parcelCloud::twoPassSums
             fVol += vol[j];
             if (drag)
             {
-                const scalar b = 1/(1 + dt*D[j]);
-                const scalar Db = D[j]*b;
-                fR += vol[j]*b;
-                fDr += vol[j]*Db;
-                fDrv += vol[j]*Db*v[p];
+                scalar volB, volDB, volDBV;
+                dragLaw::faceTerms(dt, D[j], vol[j], v[p], volB, volDB, volDBV);
+                fR += volB;
+                fDr += volDB;
+                fDrv += volDBV;
             }
         }
     }
@@ -195,6 +199,113 @@ void Foam::mppic1D::parcelCloud::twoPassSums
     sB[kF] += fR;
     sDB[kF] += fDr;
     sDBV[kF] += fDrv;
+
+    completeSums(dt, sums);
+}
+
+
+void Foam::mppic1D::parcelCloud::parcelVolumes
+(
+    const label p0,
+    const label m,
+    scalar* vol
+) const
+{
+    // speciesVolume_: as parcelArrays::volume evaluates it, to the last bit
+    if
+    (
+        species_.size() == 1 && !perParcelNumber_
+     && !parcels_.radiusPerParcel()
+    )
+    {
+        std::fill(vol, vol + m, speciesVolume_[0]);
+        return;
+    }
+    for (label j = 0; j < m; ++j)
+    {
+        vol[j] = parcels_.volume(p0 + j);
+    }
+}
+
+
+void Foam::mppic1D::parcelCloud::draggedSums
+(
+    const columnGas& gas,
+    const scalar dt,
+    parcelSums& sums
+)
+{
+    const label n = parcels_.size();
+    const scalar* x = parcels_.x().cdata();
+    const scalar* v = parcels_.v().cdata();
+    const bool drag = drag_->active();
+    const simdKernels& kernels = simdKernels::active();
+
+    scalarField& sVol = sums.volume;
+    scalarField& sB = sums.volumeB;
+    scalarField& sDB = sums.volumeDB;
+    scalarField& sDBV = volumeDBV_;
+    scalarField* face[4] = {&sVol, &sB, &sDB, &sDBV};
+    padTheta_ = 0;
+    for (scalarField* f : face)
+    {
+        *f = 0;
+    }
+    parcelD_.setSize(n);
+    scalar* D = parcelD_.data();
+
+    // theta(x~) [40] as thetaRunSum sums it; the face sums of a chunk in
+    // two neighbouring segments in lanes, of others parcel by parcel
+    thetaRunSum thetaTilde(padTheta_);
+    label seg[chunkSize];
+    scalar w[chunkSize], vol[chunkSize], t[3][chunkSize];
+    scalar lanes[2][4][8];
+    float r[chunkSize];
+
+    for (label p0 = 0; p0 < n; p0 += chunkSize)
+    {
+        const label m = min(label(chunkSize), n - p0);
+        provisionalChunk
+        (
+            gas, m, x + p0, v + p0, parcels_.radii(p0, m, r), dt, seg, w,
+            D + p0
+        );
+        if (!drag)
+        {
+            std::fill(D + p0, D + p0 + m, scalar(0));
+        }
+        parcelVolumes(p0, m, vol);
+        thetaTilde.add(m, seg, w, vol);
+
+        label kMin, kMax;
+        const bool neighbours = neighbourSegments(m, seg, kMin, kMax);
+        kernels.dragFaceSums
+        (
+            m, seg, v + p0, D + p0, vol, dt, kMin, neighbours, t, lanes
+        );
+        if (neighbours)
+        {
+            for (label r = 0; r <= kMax - kMin; ++r)
+            {
+                for (label i = 0; i < 4; ++i)
+                {
+                    (*face[i])[kMin + r] += laneTotal(lanes[r][i]);
+                }
+            }
+        }
+        else
+        {
+            for (label j = 0; j < m; ++j)
+            {
+                const label k = seg[j];
+                sVol[k] += vol[j];
+                sB[k] += t[0][j];
+                sDB[k] += t[1][j];
+                sDBV[k] += t[2][j];
+            }
+        }
+    }
+    thetaTilde.finish();
 
     completeSums(dt, sums);
 }

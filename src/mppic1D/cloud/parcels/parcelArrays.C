@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "parcelArrays.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -94,6 +95,12 @@ const float* Foam::mppic1D::parcelArrays::radii
 ) const
 {
     if (radiusPerParcel_) return radius_.cdata() + p0;
+    if (speciesRadius_.size() == 1)
+    {
+        // One species: its radius, without reading the parcels' species
+        std::fill(buf, buf + m, speciesRadius_[0]);
+        return buf;
+    }
     for (label j = 0; j < m; ++j)
     {
         buf[j] = speciesRadius_[typeId_[p0 + j]];

@@ -18,7 +18,8 @@ Class
 
 Description
     The parcel loops of the library (the fused kernel on a uniform column,
-    the drag per parcel at x~ and the move with it, the lane sums of
+    the drag per parcel at x~, its face sums and the move with it, the
+    lane sums of
     thetaRunSum and faceRunSum, the sort check), one
     source (simdKernelsTemplates.H over simdLanes.H) compiled once per
     instruction set, and the table of the one taken: chosen once, when
@@ -167,6 +168,19 @@ struct simdKernels
         const column&, const label m, scalar* x, scalar* v, const label* k,
         const scalar* w, const scalar* D, const draggedMove&, label* kNew,
         scalar* wNew, scalar* vMax
+    );
+
+    //- The face-sum terms [A1]-[A6] of m parcels of the drag per parcel
+    //  (segment k of x~, velocity v, D, volume vol): vol b, vol D b and
+    //  vol D b v of dragLaw::faceTerms into t; where the segments lie in
+    //  kMin, kMin + 1 (neighbours), per segment lanes of vol and of the
+    //  three terms
+    void (*dragFaceSums)
+    (
+        const label m, const label* k, const scalar* v, const scalar* D,
+        const scalar* vol, const scalar dt, const label kMin,
+        const bool neighbours, scalar t[3][fusedParcelKernel::maxChunk],
+        scalar lanes[2][4][8]
     );
 
     //- mppicColumn::sorted on a uniform column: the number of parcels

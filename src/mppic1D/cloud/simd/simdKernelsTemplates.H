@@ -39,6 +39,7 @@ Description
     The drag per parcel (the Re^(2/3) term, or radii that vary within a
     species: parcelCloud's perParcelDrag_): provisional locates the x~
     of a chunk and evaluates D of the drag law (dragLaw.H) per parcel,
+    dragFaceSums forms the terms of the face sums and their lanes,
     moveDragged moves the chunk with it, each in loops that the compiler
     vectorises: the table entries of a chunk in one or two segments are
     selected from registers, the others read one by one. The operations
@@ -817,6 +818,23 @@ mppic1D_lane void provisionalLoop
 }
 
 
+// The cache lines of the parcels of the next chunk, those of p0 + j0 ..
+// p0 + j0 + n - 1 of its scalars (and floats) asked for from memory (Rw 1:
+// for writing): the loops of a chunk then overlap the next one's reads
+// with their work (on its own, the processor fetches only while the
+// chunk's loads miss)
+template<class T, int Rw = 0>
+mppic1D_lane void prefetchNext(const T* p, const label j0, const label n)
+{
+    const label lineItems = 64/sizeof(T);
+    const T* q = p + fusedParcelKernel::maxChunk + j0;
+    for (label j = 0; j < n; j += lineItems)
+    {
+        __builtin_prefetch(q + j, Rw, 2);
+    }
+}
+
+
 void provisional
 (
     const simdKernels::column& col,
@@ -830,7 +848,21 @@ void provisional
     scalar* __restrict__ D
 )
 {
-    locateUniform<true>(m, x, v, col, in.dt, k, w);
+    // Located in blocks, each asking for a block of the next chunk's x, v
+    // (and radii and D where formed)
+    const label block = 32;
+    for (label j0 = 0; j0 < m; j0 += block)
+    {
+        const label n = m - j0 < block ? m - j0 : block;
+        prefetchNext(x, j0, n);
+        prefetchNext(v, j0, n);
+        if (in.drag)
+        {
+            prefetchNext(r, j0, n);
+            prefetchNext<scalar, 1>(D, j0, n);
+        }
+        locateUniform<true>(n, x + j0, v + j0, col, in.dt, k + j0, w + j0);
+    }
     if (!in.drag || m == 0)
     {
         return;
@@ -931,6 +963,10 @@ void moveDragged
     {
         return;
     }
+    if (in.drag)
+    {
+        prefetchNext(D, 0, m);
+    }
     label kMin, kMax;
     segmentRange(m, k, kMin, kMax);
     const bool few = kMax - kMin <= 1;
@@ -952,6 +988,68 @@ void moveDragged
     // Segment and weight of x^{n+1}, the largest speed
     locateUniform<false>(m, x, v, col, in.dt, kNew, wNew);
     largestSpeed(m, v, vMax);
+}
+
+
+// The face sums of the drag per parcel (parcelCloud::draggedSums): the
+// terms of dragLaw::faceTerms per parcel (vectorised), and for a chunk in
+// segments kMin, kMin + 1 per segment lanes of vol and of the terms
+void dragFaceSums
+(
+    const label m,
+    const label* __restrict__ k,
+    const scalar* __restrict__ v,
+    const scalar* __restrict__ D,
+    const scalar* __restrict__ vol,
+    const scalar dt,
+    const label kMin,
+    const bool neighbours,
+    scalar t[3][fusedParcelKernel::maxChunk],
+    scalar lanes[2][4][8]
+)
+{
+    scalar* __restrict__ t0 = t[0];
+    scalar* __restrict__ t1 = t[1];
+    scalar* __restrict__ t2 = t[2];
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        dragLaw::faceTerms(dt, D[j], vol[j], v[j], t0[j], t1[j], t2[j]);
+    }
+    if (!neighbours)
+    {
+        return;
+    }
+
+    const L zero = bc(0), k0 = bc(scalar(kMin));
+    const scalar* term[4] = {vol, t0, t1, t2};
+    L a[2][4] = {{zero, zero, zero, zero}, {zero, zero, zero, zero}};
+    label j = 0;
+    for (; j + 8 <= m; j += 8)
+    {
+        const auto upper = simd::segmentLanes<W>(k + j) > k0;
+        for (int i = 0; i < 4; ++i)
+        {
+            const L ti = simd::load<W>(term[i] + j);
+            a[0][i] = a[0][i] + select(upper, zero, ti);
+            a[1][i] = a[1][i] + select(upper, ti, zero);
+        }
+    }
+    for (int r = 0; r < 2; ++r)
+    {
+        for (int i = 0; i < 4; ++i)
+        {
+            simd::store(lanes[r][i], a[r][i]);
+        }
+    }
+    for (label l = 0; j + l < m; ++l)
+    {
+        const label r = k[j + l] > kMin;
+        for (int i = 0; i < 4; ++i)
+        {
+            lanes[r][i][l] += term[i][j + l];
+        }
+    }
 }
 
 
@@ -1146,7 +1244,7 @@ const Foam::mppic1D::simdKernels Foam::mppic1D::mppic1D_simdTable
 {
     mppic1D_simdName, mppic1D_simdWidth, moveUniform, moveInLanes,
     thetaSegments, thetaVolumes, faceSegments, faceVolumes, provisional,
-    moveDragged, descents
+    moveDragged, dragFaceSums, descents
 };
 
 

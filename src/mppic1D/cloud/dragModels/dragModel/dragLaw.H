@@ -115,6 +115,27 @@ struct dragLaw
             return Ds*(f1 + Re23*f2);
         }
 
+        //- The face-sum terms [A1]-[A6] of a parcel of volume vol,
+        //  velocity v and drag D: vol b, vol D b and vol D b v, with
+        //  b = 1/(1 + dt D) of [35] (D = 1e20 stays finite)
+        mppic1D_dragInline static void faceTerms
+        (
+            const scalar dt,
+            const scalar D,
+            const scalar vol,
+            const scalar v,
+            scalar& volB,
+            scalar& volDB,
+            scalar& volDBV
+        )
+        {
+            const scalar b = 1/(1 + dt*D);
+            const scalar Db = D*b;
+            volB = vol*b;
+            volDB = vol*Db;
+            volDBV = volDB*v;
+        }
+
         //- Re^(2/3) of Re >= +0 (finite) as Re z, z = Re^(-1/3) from the
         //  bits of Re (bits(z) = K - bits(Re)/3, in doubles: exact
         //  integers below 2^52) and four Newton steps z (4 - Re z^3)/3,
