@@ -8,21 +8,27 @@ dragFaceSums and moveDragged), the sums and then the move with the D of
 the sums; fusedParcelPass false keeps the scalar two passes, the
 reference. Re^(2/3) is std::cbrt(Re^2) there and dragLaw::twoThirdsPower
 (Newton steps, within a few ulp) in the kernels, and the kernels add the
-face sums of a chunk in eight lanes where the two passes add parcel by
-parcel, so the two differ by round-off amplified over the steps.
+sums of a chunk in one or two segments in eight lanes where the two passes
+add parcel by parcel, so the two differ by round-off amplified over the
+steps; with no Re term and chunks over many segments (500 parcels: the
+sums parcel by parcel, in the two passes' order) nothing differs and the
+runs must be identical to the last bit.
 
 Cases (granular sedimentation, problem 8, 50 cells): the Re^(2/3) term
 (500 parcels: chunks over many segments, the kernels' reading path),
 the same with 20 times the parcels (chunks in one or two segments: the
-selecting path), radii 0.8-1.2 mm in one species with and without the
-Re term. Each runs under fusedParcelPass false and under MPPIC_SIMD
-scalar, sse2 (neon on aarch64), avx2 and avx512 (a path this processor
-cannot run, or the library lacks, prints SKIP and is not counted):
+selecting path and the sums in lanes), radii 0.8-1.2 mm in one species
+with and without the Re term, and without it with 20 times the parcels.
+Each runs under fusedParcelPass false and under MPPIC_SIMD scalar, sse2
+(neon on aarch64), avx2 and avx512 (a path this processor cannot run, or
+the library lacks, prints SKIP and is not counted):
 
 - the log names the pass (fused kernels, drag per parcel, and why);
 - theta, eps rho_G, M and p at the end time, and every parcel's position
   and velocity, within 1e-9 of the two-pass run (relative to the largest
-  value of each; positions relative to the 1 m column);
+  value of each; positions relative to the 1 m column); radiusRange
+  without the Re term: every written file equals the two-pass run's,
+  bitwise;
 - every vector path's written files equal the scalar path's, bitwise.
 
 And the Re case on 2 ranks (fused against two passes, 1e-9) and its
@@ -62,13 +68,17 @@ def radius_range(cp):
 
 
 CASES = [
-    # name, edits, end time, why the drag is per parcel
-    ("reynolds", [reynolds], 1.0, "the drag depends on the slip velocity"),
+    # name, edits, end time, why the drag is per parcel, bitwise
+    ("reynolds", [reynolds], 1.0, "the drag depends on the slip velocity",
+     False),
     ("reynoldsDense", [reynolds, dense], 0.2,
-     "the drag depends on the slip velocity"),
-    ("radiusRange", [radius_range], 1.0, "radii vary within a species"),
+     "the drag depends on the slip velocity", False),
+    ("radiusRange", [radius_range], 1.0, "radii vary within a species",
+     True),
+    ("radiusRangeDense", [radius_range, dense], 0.2,
+     "radii vary within a species", False),
     ("radiusRangeReynolds", [radius_range, reynolds], 0.5,
-     "the drag depends on the slip velocity"),
+     "the drag depends on the slip velocity", False),
 ]
 
 
@@ -145,7 +155,7 @@ def describe(worst):
 
 def main():
     reference = {}
-    for name, edits, end, why in CASES:
+    for name, edits, end, why, bitwise in CASES:
         two = prepare(name + "_two", edits, end, fused=False)
         rc, out = solve(two)
         check("fusedDrag.%s.twoPass" % name, rc == 0 and pass_line(out)
@@ -173,6 +183,15 @@ def main():
                   max(worst.values()) < 1e-9,
                   "(against fusedParcelPass false at %g s: %s; want < 1e-9)"
                   % (end, describe(worst)))
+            if bitwise:
+                ref, got = outputs(two), outputs(case)
+                differ = sorted(f for f in set(ref) | set(got)
+                                if ref.get(f) != got.get(f))
+                check("fusedDrag.%s.%s.twoPassBitwise" % (name, path),
+                      len(ref) > 0 and not differ,
+                      "(no Re term, chunks over many segments: %d of %d"
+                      " files differ from fusedParcelPass false's)"
+                      % (len(differ), len(ref)))
             if path == "scalar":
                 scalar = outputs(case)
             elif scalar is not None:

@@ -304,6 +304,15 @@ private:
                 const parcelForcing& forcing
             );
 
+            //- Whether every parcel has one volume, speciesVolume_[0] (one
+            //  species, one radius and nParticle)
+            bool oneParcelVolume() const
+            {
+                return
+                    species_.size() == 1 && !perParcelNumber_
+                 && !parcels_.radiusPerParcel();
+            }
+
             //- Volumes of parcels p0 .. p0 + m - 1 (parcelArrays::volume),
             //  without reading the parcels where all share one
             void parcelVolumes

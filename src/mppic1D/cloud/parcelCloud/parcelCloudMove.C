@@ -195,6 +195,11 @@ void Foam::mppic1D::parcelCloud::draggedMove
     label seg[chunkSize], kNew[chunkSize];
     scalar w[chunkSize], wNew[chunkSize], vol[chunkSize];
     scalar vMax[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    const bool oneVolume = oneParcelVolume();
+    if (oneVolume)
+    {
+        parcelVolumes(0, chunkSize, vol);
+    }
 
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
@@ -212,7 +217,10 @@ void Foam::mppic1D::parcelCloud::draggedMove
         );
 
         // theta^{n+1} [23] for the next step
-        parcelVolumes(p0, m, vol);
+        if (!oneVolume)
+        {
+            parcelVolumes(p0, m, vol);
+        }
         thetaNew.add(m, kNew, wNew, vol);
     }
     thetaNew.finish();

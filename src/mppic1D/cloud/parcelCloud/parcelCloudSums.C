@@ -31,8 +31,6 @@ Description
 #include "processorSums.H"
 #include "simdKernels.H"
 #include "simdLanes.H"
-#include "thetaRunSum.H"
-#include "segmentSpan.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -212,11 +210,7 @@ void Foam::mppic1D::parcelCloud::parcelVolumes
 ) const
 {
     // speciesVolume_: as parcelArrays::volume evaluates it, to the last bit
-    if
-    (
-        species_.size() == 1 && !perParcelNumber_
-     && !parcels_.radiusPerParcel()
-    )
+    if (oneParcelVolume())
     {
         std::fill(vol, vol + m, speciesVolume_[0]);
         return;
@@ -254,13 +248,43 @@ void Foam::mppic1D::parcelCloud::draggedSums
     parcelD_.setSize(n);
     scalar* D = parcelD_.data();
 
-    // theta(x~) [40] as thetaRunSum sums it; the face sums of a chunk in
-    // two neighbouring segments in lanes, of others parcel by parcel
-    thetaRunSum thetaTilde(padTheta_);
+    // theta(x~) [40] and the face sums in runs of one segment, as
+    // twoPassSums sums them: a chunk in two neighbouring segments adds its
+    // lanes' totals, others parcel by parcel
     label seg[chunkSize];
-    scalar w[chunkSize], vol[chunkSize], t[3][chunkSize];
-    scalar lanes[2][4][8];
+    scalar w[chunkSize], vol[chunkSize], t[5][chunkSize];
+    scalar lanes[2][6][8];
     float r[chunkSize];
+    scalar* pad = padTheta_.data();
+    label kRun = 0;
+    scalar run[6] = {0, 0, 0, 0, 0, 0};
+    auto close = [&]()
+    {
+        for (label i = 0; i < 4; ++i)
+        {
+            (*face[i])[kRun] += run[i];
+        }
+        pad[kRun] += run[4];
+        pad[kRun + 1] += run[5];
+        std::fill(run, run + 6, scalar(0));
+    };
+    auto add = [&](const label k, const scalar term[6])
+    {
+        if (k != kRun)
+        {
+            close();
+            kRun = k;
+        }
+        for (label i = 0; i < 6; ++i)
+        {
+            run[i] += term[i];
+        }
+    };
+    const bool oneVolume = oneParcelVolume();
+    if (oneVolume)
+    {
+        parcelVolumes(0, chunkSize, vol);
+    }
 
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
@@ -274,38 +298,39 @@ void Foam::mppic1D::parcelCloud::draggedSums
         {
             std::fill(D + p0, D + p0 + m, scalar(0));
         }
-        parcelVolumes(p0, m, vol);
-        thetaTilde.add(m, seg, w, vol);
+        if (!oneVolume)
+        {
+            parcelVolumes(p0, m, vol);
+        }
 
         label kMin, kMax;
-        const bool neighbours = neighbourSegments(m, seg, kMin, kMax);
-        kernels.dragFaceSums
+        kernels.dragSums
         (
-            m, seg, v + p0, D + p0, vol, dt, kMin, neighbours, t, lanes
+            m, seg, w, v + p0, D + p0, vol, dt, kMin, kMax, t, lanes
         );
-        if (neighbours)
+        if (kMax - kMin <= 1)
         {
-            for (label r = 0; r <= kMax - kMin; ++r)
+            for (label h = 0; h <= kMax - kMin; ++h)
             {
-                for (label i = 0; i < 4; ++i)
+                scalar total[6];
+                for (label i = 0; i < 6; ++i)
                 {
-                    (*face[i])[kMin + r] += laneTotal(lanes[r][i]);
+                    total[i] = laneTotal(lanes[h][i]);
                 }
+                add(kMin + h, total);
             }
         }
         else
         {
             for (label j = 0; j < m; ++j)
             {
-                const label k = seg[j];
-                sVol[k] += vol[j];
-                sB[k] += t[0][j];
-                sDB[k] += t[1][j];
-                sDBV[k] += t[2][j];
+                const scalar term[6] =
+                    {vol[j], t[0][j], t[1][j], t[2][j], t[3][j], t[4][j]};
+                add(seg[j], term);
             }
         }
     }
-    thetaTilde.finish();
+    close();
 
     completeSums(dt, sums);
 }

@@ -170,17 +170,18 @@ struct simdKernels
         scalar* wNew, scalar* vMax
     );
 
-    //- The face-sum terms [A1]-[A6] of m parcels of the drag per parcel
-    //  (segment k of x~, velocity v, D, volume vol): vol b, vol D b and
-    //  vol D b v of dragLaw::faceTerms into t; where the segments lie in
-    //  kMin, kMin + 1 (neighbours), per segment lanes of vol and of the
-    //  three terms
-    void (*dragFaceSums)
+    //- The sums of m > 0 parcels of the drag per parcel (segment k of x~,
+    //  weight w, velocity v, D, volume vol): the range kMin .. kMax of k;
+    //  into t the face-sum terms [A1]-[A6] of dragLaw::faceTerms (vol b,
+    //  vol D b, vol D b v) and theta(x~)'s [40] (1 - w) vol and w vol; for
+    //  segments kMin, kMin + 1 (kMax - kMin <= 1), per segment lanes of
+    //  vol and of the five terms
+    void (*dragSums)
     (
-        const label m, const label* k, const scalar* v, const scalar* D,
-        const scalar* vol, const scalar dt, const label kMin,
-        const bool neighbours, scalar t[3][fusedParcelKernel::maxChunk],
-        scalar lanes[2][4][8]
+        const label m, const label* k, const scalar* w, const scalar* v,
+        const scalar* D, const scalar* vol, const scalar dt, label& kMin,
+        label& kMax, scalar t[5][fusedParcelKernel::maxChunk],
+        scalar lanes[2][6][8]
     );
 
     //- mppicColumn::sorted on a uniform column: the number of parcels

@@ -39,7 +39,7 @@ Description
     The drag per parcel (the Re^(2/3) term, or radii that vary within a
     species: parcelCloud's perParcelDrag_): provisional locates the x~
     of a chunk and evaluates D of the drag law (dragLaw.H) per parcel,
-    dragFaceSums forms the terms of the face sums and their lanes,
+    dragSums forms the terms of the sums and their lanes,
     moveDragged moves the chunk with it, each in loops that the compiler
     vectorises: the table entries of a chunk in one or two segments are
     selected from registers, the others read one by one. The operations
@@ -991,64 +991,90 @@ void moveDragged
 }
 
 
-// The face sums of the drag per parcel (parcelCloud::draggedSums): the
-// terms of dragLaw::faceTerms per parcel (vectorised), and for a chunk in
-// segments kMin, kMin + 1 per segment lanes of vol and of the terms
-void dragFaceSums
+// Lanes of the six terms of the parcels of a chunk in segments kMin,
+// kMin + 1 that lie in the lower segment (Upper false) or the upper one
+template<bool Upper>
+mppic1D_lane void segmentLaneSums
 (
     const label m,
     const label* __restrict__ k,
-    const scalar* __restrict__ v,
-    const scalar* __restrict__ D,
-    const scalar* __restrict__ vol,
-    const scalar dt,
     const label kMin,
-    const bool neighbours,
-    scalar t[3][fusedParcelKernel::maxChunk],
-    scalar lanes[2][4][8]
+    const scalar* const term[6],
+    scalar lanes[6][8]
 )
 {
-    scalar* __restrict__ t0 = t[0];
-    scalar* __restrict__ t1 = t[1];
-    scalar* __restrict__ t2 = t[2];
-    #pragma GCC ivdep
-    for (label j = 0; j < m; ++j)
-    {
-        dragLaw::faceTerms(dt, D[j], vol[j], v[j], t0[j], t1[j], t2[j]);
-    }
-    if (!neighbours)
-    {
-        return;
-    }
-
     const L zero = bc(0), k0 = bc(scalar(kMin));
-    const scalar* term[4] = {vol, t0, t1, t2};
-    L a[2][4] = {{zero, zero, zero, zero}, {zero, zero, zero, zero}};
+    L a[6] = {zero, zero, zero, zero, zero, zero};
     label j = 0;
     for (; j + 8 <= m; j += 8)
     {
         const auto upper = simd::segmentLanes<W>(k + j) > k0;
-        for (int i = 0; i < 4; ++i)
+        for (int i = 0; i < 6; ++i)
         {
             const L ti = simd::load<W>(term[i] + j);
-            a[0][i] = a[0][i] + select(upper, zero, ti);
-            a[1][i] = a[1][i] + select(upper, ti, zero);
+            a[i] = a[i] + (Upper ? select(upper, ti, zero) : select(upper, zero, ti));
         }
     }
-    for (int r = 0; r < 2; ++r)
+    for (int i = 0; i < 6; ++i)
     {
-        for (int i = 0; i < 4; ++i)
-        {
-            simd::store(lanes[r][i], a[r][i]);
-        }
+        simd::store(lanes[i], a[i]);
     }
     for (label l = 0; j + l < m; ++l)
     {
-        const label r = k[j + l] > kMin;
-        for (int i = 0; i < 4; ++i)
+        if ((k[j + l] > kMin) == Upper)
         {
-            lanes[r][i][l] += term[i][j + l];
+            for (int i = 0; i < 6; ++i)
+            {
+                lanes[i][l] += term[i][j + l];
+            }
         }
+    }
+}
+
+
+// The sums of the drag per parcel (parcelCloud::draggedSums): the terms
+// of dragLaw::faceTerms per parcel (vectorised), and for a chunk in
+// segments kMin, kMin + 1 (the chunk's range) per segment lanes of vol, of
+// the terms and of theta(x~)'s (1 - w) vol and w vol, one segment a loop
+// (six sums of eight lanes each: in the registers of any path)
+void dragSums
+(
+    const label m,
+    const label* __restrict__ k,
+    const scalar* __restrict__ w,
+    const scalar* __restrict__ v,
+    const scalar* __restrict__ D,
+    const scalar* __restrict__ vol,
+    const scalar dt,
+    label& kMin,
+    label& kMax,
+    scalar t[5][fusedParcelKernel::maxChunk],
+    scalar lanes[2][6][8]
+)
+{
+    segmentRange(m, k, kMin, kMax);
+    scalar* __restrict__ t0 = t[0];
+    scalar* __restrict__ t1 = t[1];
+    scalar* __restrict__ t2 = t[2];
+    scalar* __restrict__ t3 = t[3];
+    scalar* __restrict__ t4 = t[4];
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        dragLaw::faceTerms(dt, D[j], vol[j], v[j], t0[j], t1[j], t2[j]);
+        t3[j] = (1 - w[j])*vol[j];
+        t4[j] = w[j]*vol[j];
+    }
+    if (kMax - kMin > 1)
+    {
+        return;
+    }
+
+    const scalar* term[6] = {vol, t0, t1, t2, t3, t4};
+    segmentLaneSums<false>(m, k, kMin, term, lanes[0]);
+    if (kMax > kMin)
+    {
+        segmentLaneSums<true>(m, k, kMin, term, lanes[1]);
     }
 }
 
@@ -1244,7 +1270,7 @@ const Foam::mppic1D::simdKernels Foam::mppic1D::mppic1D_simdTable
 {
     mppic1D_simdName, mppic1D_simdWidth, moveUniform, moveInLanes,
     thetaSegments, thetaVolumes, faceSegments, faceVolumes, provisional,
-    moveDragged, dragFaceSums, descents
+    moveDragged, dragSums, descents
 };
 
 
