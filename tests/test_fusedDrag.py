@@ -32,7 +32,8 @@ the library lacks, prints SKIP and is not counted):
 - every vector path's written files equal the scalar path's, bitwise.
 
 And the Re case on 2 ranks (fused against two passes, 1e-9) and its
-restart: 0-0.5-1 s equals 0-1 s, bitwise.
+restart, at 500 parcels and at 20 times as many: 0-T/2-T s equals 0-T s,
+bitwise.
 """
 import filecmp
 import hashlib
@@ -229,22 +230,27 @@ def main():
     check("fusedDrag.parallel.serial", max(worst.values()) < 1e-9,
           "(2 ranks against 1 rank at 1 s: %s)" % describe(worst))
 
-    # Restart: 0-0.5 s, then 0.5-1 s, equals 0-1 s bitwise
-    full = prepare("reynoldsFull", [reynolds], 1.0, write=0.5)
-    solve(full)
-    part = prepare("reynoldsRestart", [reynolds], 0.5)
-    solve(part)
-    set_entries(os.path.join(part, "system", "controlDict"),
-                {"endTime": 1.0, "writeInterval": 0.5})
-    rc, out = solve(part)
+    # Restart: 0-T/2 s, then T/2-T s, equals 0-T s bitwise (sparse: the
+    # sums parcel by parcel; dense: theta^{n+1} in lanes, as a restart sums
+    # theta from the parcels)
     files = FIELDS + [os.path.join("lagrangian", "particles", f)
                       for f in ("axialPosition", "U")]
-    same = rc == 0 and all(
-        filecmp.cmp(os.path.join(full, "1", f), os.path.join(part, "1", f),
-                    shallow=False) for f in files)
-    check("fusedDrag.restart", same,
-          "(fields and parcels at 1 s of 0-0.5-1 s equal those of 0-1 s,"
-          " bitwise)")
+    for name, edits, end in (("", [reynolds], 1.0),
+                             ("Dense", [reynolds, dense], 0.2)):
+        full = prepare("reynolds%sFull" % name, edits, end, write=end/2)
+        solve(full)
+        part = prepare("reynolds%sRestart" % name, edits, end/2)
+        solve(part)
+        set_entries(os.path.join(part, "system", "controlDict"),
+                    {"endTime": end, "writeInterval": end/2})
+        rc, out = solve(part)
+        t = foamio.time_dir(full, end)
+        same = rc == 0 and all(
+            filecmp.cmp(os.path.join(full, t, f), os.path.join(part, t, f),
+                        shallow=False) for f in files)
+        check("fusedDrag.restart%s" % name, same,
+              "(fields and parcels at %g s of 0-%g-%g s equal those of"
+              " 0-%g s, bitwise)" % (end, end/2, end, end))
     testlib.finish()
 
 

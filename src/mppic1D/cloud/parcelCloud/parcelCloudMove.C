@@ -210,18 +210,27 @@ void Foam::mppic1D::parcelCloud::draggedMove
             kernel.uniform(), m, x + p0, v + p0, nullptr, locate, seg, w,
             nullptr
         );
+        label kNewRange[2];
         kernels.moveDragged
         (
             kernel.uniform(), m, x + p0, v + p0, seg, w, D + p0, in, kNew,
-            wNew, vMax
+            wNew, kNewRange, vMax
         );
 
         // theta^{n+1} [23] for the next step
-        if (!oneVolume)
+        // (the range known: thetaRunSum need not scan the chunk)
+        if (oneVolume)
+        {
+            thetaNew.add
+            (
+                m, kNew, wNew, vol, kNewRange[0], kNewRange[1], true
+            );
+        }
+        else
         {
             parcelVolumes(p0, m, vol);
+            thetaNew.add(m, kNew, wNew, vol);
         }
-        thetaNew.add(m, kNew, wNew, vol);
     }
     thetaNew.finish();
 

@@ -43,10 +43,26 @@ void Foam::mppic1D::thetaRunSum::add
 {
     label kMin, kMax;
     const bool neighbours = neighbourSegments(m, k, kMin, kMax);
+    add(m, k, w, vol, kMin, kMax, neighbours && sameVolume(m, vol));
+}
+
+
+void Foam::mppic1D::thetaRunSum::add
+(
+    const label m,
+    const label* __restrict__ k,
+    const scalar* __restrict__ w,
+    const scalar* __restrict__ vol,
+    const label kMin,
+    const label kMax,
+    const bool oneVolume
+)
+{
+    const bool neighbours = kMax - kMin <= 1;
 
     // One or two neighbouring segments, one volume (one species and
     // nParticle): per segment the sum of the weights, in eight lanes
-    if (neighbours && sameVolume(m, vol))
+    if (neighbours && oneVolume)
     {
         scalar lanes[3][8];
         simdKernels::active().thetaSegments(m, k, w, kMin, lanes);

@@ -88,6 +88,19 @@ public:
             const scalar* vol
         );
 
+        //- add, given the range kMin .. kMax of the segments k (neighbours:
+        //  kMax - kMin <= 1) and whether the m volumes are one (equal bits)
+        void add
+        (
+            const label m,
+            const label* k,
+            const scalar* w,
+            const scalar* vol,
+            const label kMin,
+            const label kMax,
+            const bool oneVolume
+        );
+
         //- Add n parcels of one segment k and one volume vol, given the
         //  sum of their weights w in eight lanes (simdLanes.H)
         inline void addLanes

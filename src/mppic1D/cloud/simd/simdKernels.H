@@ -162,12 +162,13 @@ struct simdKernels
 
     //- On a uniform column, [35] with the D of x~ (segment k, weight w)
     //  and [19] of m parcels, reflected at the walls; the segment and
-    //  weight of x^{n+1} and the largest |v^{n+1}| so far in eight lanes
+    //  weight of x^{n+1}, the range kNewRange of those segments and the
+    //  largest |v^{n+1}| so far in eight lanes
     void (*moveDragged)
     (
         const column&, const label m, scalar* x, scalar* v, const label* k,
         const scalar* w, const scalar* D, const draggedMove&, label* kNew,
-        scalar* wNew, scalar* vMax
+        scalar* wNew, label kNewRange[2], scalar* vMax
     );
 
     //- The sums of m > 0 parcels of the drag per parcel (segment k of x~,

@@ -956,6 +956,7 @@ void moveDragged
     const simdKernels::draggedMove& in,
     label* __restrict__ kNew,
     scalar* __restrict__ wNew,
+    label kNewRange[2],
     scalar* __restrict__ vMax
 )
 {
@@ -985,8 +986,9 @@ void moveDragged
     #undef callMoveDraggedFew
     #undef callMoveDraggedLoop
 
-    // Segment and weight of x^{n+1}, the largest speed
+    // Segment and weight of x^{n+1}, their range, the largest speed
     locateUniform<false>(m, x, v, col, in.dt, kNew, wNew);
+    segmentRange(m, kNew, kNewRange[0], kNewRange[1]);
     largestSpeed(m, v, vMax);
 }
 
