@@ -186,7 +186,7 @@ void Foam::mppic1D::parcelCloud::draggedMove
     const simdKernels::dragInputs locate
     {
         dragLaw{false, 0, false, nullptr, nullptr, 0}, false, nullptr,
-        nullptr, dt, false
+        nullptr, dt, false, false
     };
     const scalar* D = parcelD_.cdata();
 

@@ -57,7 +57,8 @@ void Foam::mppic1D::parcelCloud::provisionalChunk
         {
             drag ? drag_->law() : dragLaw{false, 0, false, nullptr, nullptr, 0},
             drag, gas.rhoGPadded().cdata(), gas.uFace().cdata(), dt,
-            interpolatedEps_
+            interpolatedEps_,
+            species_.size() == 1 && !parcels_.radiusPerParcel()
         };
         simdKernels::active().provisional
         (
@@ -213,6 +214,21 @@ void Foam::mppic1D::parcelCloud::parcelVolumes
     if (oneParcelVolume())
     {
         std::fill(vol, vol + m, speciesVolume_[0]);
+        return;
+    }
+    // Otherwise as parcelArrays::volume, in a loop without branches where
+    // nParticle is per parcel or all have one
+    float rBuf[chunkSize];
+    const float* r = parcels_.radii(p0, m, rBuf);
+    const scalar* nP = parcels_.nParticleData();
+    if (nP || species_.size() == 1)
+    {
+        const scalar n0 = nP ? 0 : parcels_.nParticle(p0);
+        for (label j = 0; j < m; ++j)
+        {
+            const scalar rj = r[j];
+            vol[j] = (nP ? nP[p0 + j] : n0)*(4.0/3.0*M_PI)*rj*rj*rj;
+        }
         return;
     }
     for (label j = 0; j < m; ++j)

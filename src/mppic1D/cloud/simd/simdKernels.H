@@ -82,6 +82,9 @@ struct simdKernels
 
         //- dragVoidFraction interpolated (else the upwind cell's [33])
         bool interpolateEps;
+
+        //- Whether the m parcels share one radius (D_s then formed once)
+        bool oneRadius;
     };
 
     //- The parcel update [35], [19] of parcels whose x~ segment, weight

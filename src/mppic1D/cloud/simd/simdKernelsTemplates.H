@@ -664,15 +664,16 @@ mppic1D_lane scalar entry
 }
 
 
-// D [6] of a parcel of the drag law: D_s of its radius, the factors of its
-// upwind cell e [33], and for the Re term [31] the S-weighted rho_G of
-// its segment's cells (lower, upper; weight w) and [32] u_G of the segment
-// (the order of the drag models' operations; Re^(2/3) from
-// dragLaw::twoThirdsPower)
+// D [6] of a parcel of the drag law: D_s of its radius (PerRadius), or
+// Ds0 (of the radius all share, or c), the factors of its upwind cell e
+// [33], and for the Re term [31] the S-weighted rho_G of its segment's
+// cells (lower, upper; weight w) and [32] u_G of the segment (the order of
+// the drag models' operations; Re^(2/3) from dragLaw::twoThirdsPower)
 template<bool PerRadius, bool Reynolds>
 mppic1D_lane scalar lawD
 (
     const dragLaw& law,
+    const scalar Ds0,
     const float r,
     const scalar v,
     const scalar w,
@@ -683,7 +684,7 @@ mppic1D_lane scalar lawD
     const scalar uG
 )
 {
-    const scalar Ds = PerRadius ? dragLaw::stokesRate(law.c, r) : law.c;
+    const scalar Ds = PerRadius ? dragLaw::stokesRate(law.c, r) : Ds0;
     if (!Reynolds)
     {
         return Ds*f1;
@@ -713,6 +714,7 @@ mppic1D_lane void lawLoop
 )
 {
     const dragLaw law = in.law;
+    const scalar Ds0 = law.perRadius ? dragLaw::stokesRate(law.c, r[0]) : law.c;
     const scalar* __restrict__ f1 = law.f1;
     const scalar* __restrict__ f2 = Reynolds ? law.f2 : law.f1;
     const scalar* __restrict__ rhoG = in.rhoG;
@@ -776,7 +778,8 @@ mppic1D_lane void lawLoop
         D[j] =
             lawD<PerRadius, Reynolds>
             (
-                law, r[j], v[j], w[j], F1[j], F2[j], rLo[j], rHi[j], uG[j]
+                law, Ds0, r[j], v[j], w[j], F1[j], F2[j], rLo[j], rHi[j],
+                uG[j]
             );
     }
 }
@@ -871,8 +874,11 @@ void provisional
     #define callProvisionalLoop(PerRadius, Re)                                \
         provisionalLoop<PerRadius, Re>(m, v, r, col, in, k, w, D)
 
-    if (in.law.f2) callProvisionalLoop(true, true);
-    else if (in.law.perRadius) callProvisionalLoop(true, false);
+    // D_s per parcel, or once where the parcels share a radius
+    const bool perRadius = in.law.perRadius && !in.oneRadius;
+    if (in.law.f2 && perRadius) callProvisionalLoop(true, true);
+    else if (in.law.f2) callProvisionalLoop(false, true);
+    else if (perRadius) callProvisionalLoop(true, false);
     else callProvisionalLoop(false, false);
 
     #undef callProvisionalLoop
