@@ -272,7 +272,7 @@ void Foam::mppic1D::parcelCloud::selectParcelPass()
 
         // As parcelArrays::volume evaluates it, to the last bit
         const scalar rs = speciesRadius_[s];
-        speciesVolume_[s] = nMin[s]*(4.0/3.0*M_PI)*rs*rs*rs;
+        speciesVolume_[s] = parcelArrays::volumeOf(nMin[s], rs);
     }
 
     // The fused pass reads nParticle per parcel on every processor

@@ -246,7 +246,7 @@ void Foam::mppic1D::parcelCloud::fusedPass
                 const label sp = MultiSpecies ? id[p0 + j] : 0;
                 vol[j] =
                     PerParcelNumber
-                  ? nP[p0 + j]*(4.0/3.0*M_PI)*rS[sp]*rS[sp]*rS[sp]
+                  ? parcelArrays::volumeOf(nP[p0 + j], rS[sp])
                   : volS[sp];
             }
         }

@@ -17,7 +17,8 @@ Description
     The parcel sums at the provisional positions x~ [24] that the grid
     system takes (parcelSums.H; doc/scheme.md sections 3.2 and 3.4), by
     either parcel pass: two passes locate every parcel's x~ and its drag
-    [6], [31]-[33] here (draggedSums: in the vector kernels, in lanes); the fused pass has summed the parcels at x~ by
+    [6], [31]-[33] here (draggedSums: in the vector kernels, the sums of a
+    chunk in lanes); the fused pass has summed the parcels at x~ by
     species, segment and sign of v during the last move (nextSums_), and
     fusedSums forms the face sums from those with the drag per species and
     cell. Equation numbers [n] are those of Andrews & O'Rourke (1996).
@@ -216,25 +217,7 @@ void Foam::mppic1D::parcelCloud::parcelVolumes
         std::fill(vol, vol + m, speciesVolume_[0]);
         return;
     }
-    // Otherwise as parcelArrays::volume, in a loop without branches where
-    // nParticle is per parcel or all have one
-    float rBuf[chunkSize];
-    const float* r = parcels_.radii(p0, m, rBuf);
-    const scalar* nP = parcels_.nParticleData();
-    if (nP || species_.size() == 1)
-    {
-        const scalar n0 = nP ? 0 : parcels_.nParticle(p0);
-        for (label j = 0; j < m; ++j)
-        {
-            const scalar rj = r[j];
-            vol[j] = (nP ? nP[p0 + j] : n0)*(4.0/3.0*M_PI)*rj*rj*rj;
-        }
-        return;
-    }
-    for (label j = 0; j < m; ++j)
-    {
-        vol[j] = parcels_.volume(p0 + j);
-    }
+    parcels_.volumes(p0, m, vol);
 }
 
 

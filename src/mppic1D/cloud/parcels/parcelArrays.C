@@ -109,6 +109,38 @@ const float* Foam::mppic1D::parcelArrays::radii
 }
 
 
+void Foam::mppic1D::parcelArrays::volumes
+(
+    const label p0,
+    const label m,
+    scalar* vol
+) const
+{
+    // nParticle per parcel, or one species: no species read per parcel
+    if (numberPerParcel_ || speciesNumber_.size() == 1)
+    {
+        const scalar* nP = numberPerParcel_ ? nParticle_.cdata() : nullptr;
+        const scalar n0 = numberPerParcel_ ? 0 : speciesNumber_[0];
+        const label block = 256;
+        float buf[block];
+        for (label j0 = 0; j0 < m; j0 += block)
+        {
+            const label mb = min(block, m - j0);
+            const float* r = radii(p0 + j0, mb, buf);
+            for (label j = 0; j < mb; ++j)
+            {
+                vol[j0 + j] = volumeOf(nP ? nP[p0 + j0 + j] : n0, r[j]);
+            }
+        }
+        return;
+    }
+    for (label j = 0; j < m; ++j)
+    {
+        vol[j] = volume(p0 + j);
+    }
+}
+
+
 void Foam::mppic1D::parcelArrays::set
 (
     const label p,

@@ -166,8 +166,18 @@ public:
         //  in place; key is overwritten
         void sort(labelList& key, const label nKeys);
 
+        //- Particle volume N 4/3 pi r^3 of N particles of radius r [m3]
+        static scalar volumeOf(const scalar N, const scalar r)
+        {
+            return N*(4.0/3.0*M_PI)*r*r*r;
+        }
+
         //- Particle volume carried by parcel p, N_p 4/3 pi r^3 [m3]
         inline scalar volume(const label p) const;
+
+        //- volume of parcels p0 .. p0 + m - 1 into vol, in a loop without
+        //  branches where the species need not be read
+        void volumes(const label p0, const label m, scalar* vol) const;
 
         //- Total particle volume [m3]
         scalar totalVolume() const;
@@ -186,8 +196,7 @@ public:
 
 inline Foam::scalar Foam::mppic1D::parcelArrays::volume(const label p) const
 {
-    const scalar r = radius(p);
-    return nParticle(p)*(4.0/3.0*M_PI)*r*r*r;
+    return volumeOf(nParticle(p), radius(p));
 }
 
 

@@ -714,7 +714,8 @@ mppic1D_lane void lawLoop
 )
 {
     const dragLaw law = in.law;
-    const scalar Ds0 = law.perRadius ? dragLaw::stokesRate(law.c, r[0]) : law.c;
+    const scalar Ds0 =
+        law.perRadius ? dragLaw::stokesRate(law.c, r[0]) : law.c;
     const scalar* __restrict__ f1 = law.f1;
     const scalar* __restrict__ f2 = Reynolds ? law.f2 : law.f1;
     const scalar* __restrict__ rhoG = in.rhoG;
@@ -1020,7 +1021,9 @@ mppic1D_lane void segmentLaneSums
         for (int i = 0; i < 6; ++i)
         {
             const L ti = simd::load<W>(term[i] + j);
-            a[i] = a[i] + (Upper ? select(upper, ti, zero) : select(upper, zero, ti));
+            a[i] =
+                a[i]
+              + (Upper ? select(upper, ti, zero) : select(upper, zero, ti));
         }
     }
     for (int i = 0; i < 6; ++i)
