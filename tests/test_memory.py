@@ -6,7 +6,8 @@ theta 0.2, two steps, binary writes of the initial state only):
   (x and v, 8 bytes each, and a 2-byte species index: 18), and the log
   names that storage;
 - sets of one species with different nParticle: nParticle per parcel (26
-  bytes), and with radiusRange the radius too (30);
+  bytes), and with radiusRange the radius too and the drag per parcel,
+  whose D the sums keep for the move (38);
 - in each case the slope within 1 byte of the figure the log names (the
   arrays are the only memory that grows with the parcels: 17.9-18.1
   measured for 18).
@@ -82,8 +83,9 @@ def main():
               " species"),
              ("number", two_sets(""), 26, "nParticle per parcel, radius per"
               " species"),
-             ("radius", two_sets("radiusRange (8e-4 1.2e-3); "), 30,
-              "nParticle per parcel, radius per parcel"))
+             ("radius", two_sets("radiusRange (8e-4 1.2e-3); "), 38,
+              "nParticle per parcel, radius per parcel, the drag kept for"
+              " the move"))
     for tag, sets, stored, words in cases:
         rss, logs = [], []
         for n in SIZES:

@@ -331,16 +331,19 @@ void Foam::mppic1D::parcelCloud::selectParcelPass()
     Info<< nl;
 
     // Storage: nParticle and radius per parcel where they vary within a
-    // species (on any processor)
+    // species (on any processor), and the drag per parcel's D (parcelD_)
     const bool numberStored =
         returnReduce(parcels_.numberPerParcel(), orOp<bool>());
     const bool radiusStored =
         returnReduce(parcels_.radiusPerParcel(), orOp<bool>());
+    const bool dragKept = perParcelDrag_ && drag_->active();
     Info<< "Parcel storage: "
         << returnReduce(parcels_.bytesPerParcel(), maxOp<label>())
+         + (dragKept ? label(sizeof(scalar)) : 0)
         << " bytes a parcel (nParticle per "
         << (numberStored ? "parcel" : "species") << ", radius per "
-        << (radiusStored ? "parcel" : "species") << ")" << nl;
+        << (radiusStored ? "parcel" : "species")
+        << (dragKept ? ", the drag kept for the move" : "") << ")" << nl;
 
     // The instruction-set path of the parcel loops (chosen at load)
     simdKernels::check();
