@@ -4,7 +4,7 @@ two-pass scheme, on every instruction-set path.
 Where D depends on the slip velocity (ORourke with ReynoldsTerm true) or
 the radii vary within a species (radiusRange), the parcel stages evaluate
 D per parcel in the vector kernels (simdKernels::provisional,
-dragFaceSums and moveDragged), the sums and then the move with the D of
+dragSums and moveDragged), the sums and then the move with the D of
 the sums; fusedParcelPass false keeps the scalar two passes, the
 reference. Re^(2/3) is std::cbrt(Re^2) there and dragLaw::twoThirdsPower
 (Newton steps, within a few ulp) in the kernels, and the kernels add the
