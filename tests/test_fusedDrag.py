@@ -3,30 +3,37 @@ two-pass scheme, on every instruction-set path.
 
 Where D depends on the slip velocity (ORourke with ReynoldsTerm true) or
 the radii vary within a species (radiusRange), the parcel stages evaluate
-D per parcel in the vector kernels (simdKernels::provisional and
-moveDragged), the sums and then the move; fusedParcelPass false keeps the
-scalar two passes, the reference. Re^(2/3) is std::cbrt(Re^2) there and
-dragLaw::twoThirdsPower (Newton steps, within a few ulp) in the kernels,
-so the two differ by round-off amplified over the steps; with no Re term
-nothing differs and the runs must be identical to the last bit.
+D per parcel in the vector kernels (simdKernels::provisional,
+dragSums and moveDragged), the sums and then the move with the D of
+the sums; fusedParcelPass false keeps the scalar two passes, the
+reference. Re^(2/3) is std::cbrt(Re^2) there and dragLaw::twoThirdsPower
+(Newton steps, within a few ulp) in the kernels, and the kernels add the
+sums of a chunk in one or two segments in eight lanes where the two passes
+add parcel by parcel, so the two differ by round-off amplified over the
+steps; with no Re term and chunks over many segments (500 parcels: the
+sums parcel by parcel, in the two passes' order) nothing differs and the
+runs must be identical to the last bit.
 
 Cases (granular sedimentation, problem 8, 50 cells): the Re^(2/3) term
 (500 parcels: chunks over many segments, the kernels' reading path),
 the same with 20 times the parcels (chunks in one or two segments: the
-selecting path), radii 0.8-1.2 mm in one species with and without the
-Re term. Each runs under fusedParcelPass false and under MPPIC_SIMD
-scalar, sse2 (neon on aarch64), avx2 and avx512 (a path this processor
-cannot run, or the library lacks, prints SKIP and is not counted):
+selecting path and the sums in lanes), radii 0.8-1.2 mm in one species
+with and without the Re term, and without it with 20 times the parcels.
+Each runs under fusedParcelPass false and under MPPIC_SIMD scalar, sse2
+(neon on aarch64), avx2 and avx512 (a path this processor cannot run, or
+the library lacks, prints SKIP and is not counted):
 
 - the log names the pass (fused kernels, drag per parcel, and why);
 - theta, eps rho_G, M and p at the end time, and every parcel's position
   and velocity, within 1e-9 of the two-pass run (relative to the largest
-  value of each; positions relative to the 1 m column); without the Re
-  term every written file equals the two-pass run's, bitwise;
+  value of each; positions relative to the 1 m column); radiusRange
+  without the Re term: every written file equals the two-pass run's,
+  bitwise;
 - every vector path's written files equal the scalar path's, bitwise.
 
 And the Re case on 2 ranks (fused against two passes, 1e-9) and its
-restart: 0-0.5-1 s equals 0-1 s, bitwise.
+restart, at 500 parcels and at 20 times as many: 0-T/2-T s equals 0-T s,
+bitwise.
 """
 import filecmp
 import hashlib
@@ -69,6 +76,8 @@ CASES = [
      "the drag depends on the slip velocity", False),
     ("radiusRange", [radius_range], 1.0, "radii vary within a species",
      True),
+    ("radiusRangeDense", [radius_range, dense], 0.2,
+     "radii vary within a species", False),
     ("radiusRangeReynolds", [radius_range, reynolds], 0.5,
      "the drag depends on the slip velocity", False),
 ]
@@ -181,8 +190,9 @@ def main():
                                 if ref.get(f) != got.get(f))
                 check("fusedDrag.%s.%s.twoPassBitwise" % (name, path),
                       len(ref) > 0 and not differ,
-                      "(no Re term: %d of %d files differ from"
-                      " fusedParcelPass false's)" % (len(differ), len(ref)))
+                      "(no Re term, chunks over many segments: %d of %d"
+                      " files differ from fusedParcelPass false's)"
+                      % (len(differ), len(ref)))
             if path == "scalar":
                 scalar = outputs(case)
             elif scalar is not None:
@@ -220,22 +230,27 @@ def main():
     check("fusedDrag.parallel.serial", max(worst.values()) < 1e-9,
           "(2 ranks against 1 rank at 1 s: %s)" % describe(worst))
 
-    # Restart: 0-0.5 s, then 0.5-1 s, equals 0-1 s bitwise
-    full = prepare("reynoldsFull", [reynolds], 1.0, write=0.5)
-    solve(full)
-    part = prepare("reynoldsRestart", [reynolds], 0.5)
-    solve(part)
-    set_entries(os.path.join(part, "system", "controlDict"),
-                {"endTime": 1.0, "writeInterval": 0.5})
-    rc, out = solve(part)
+    # Restart: 0-T/2 s, then T/2-T s, equals 0-T s bitwise (sparse: the
+    # sums parcel by parcel; dense: theta^{n+1} in lanes, as a restart sums
+    # theta from the parcels)
     files = FIELDS + [os.path.join("lagrangian", "particles", f)
                       for f in ("axialPosition", "U")]
-    same = rc == 0 and all(
-        filecmp.cmp(os.path.join(full, "1", f), os.path.join(part, "1", f),
-                    shallow=False) for f in files)
-    check("fusedDrag.restart", same,
-          "(fields and parcels at 1 s of 0-0.5-1 s equal those of 0-1 s,"
-          " bitwise)")
+    for name, edits, end in (("", [reynolds], 1.0),
+                             ("Dense", [reynolds, dense], 0.2)):
+        full = prepare("reynolds%sFull" % name, edits, end, write=end/2)
+        solve(full)
+        part = prepare("reynolds%sRestart" % name, edits, end/2)
+        solve(part)
+        set_entries(os.path.join(part, "system", "controlDict"),
+                    {"endTime": end, "writeInterval": end/2})
+        rc, out = solve(part)
+        t = foamio.time_dir(full, end)
+        same = rc == 0 and all(
+            filecmp.cmp(os.path.join(full, t, f), os.path.join(part, t, f),
+                        shallow=False) for f in files)
+        check("fusedDrag.restart%s" % name, same,
+              "(fields and parcels at %g s of 0-%g-%g s equal those of"
+              " 0-%g s, bitwise)" % (end, end/2, end, end))
     testlib.finish()
 
 

@@ -17,7 +17,8 @@ Description
     The parcel sums at the provisional positions x~ [24] that the grid
     system takes (parcelSums.H; doc/scheme.md sections 3.2 and 3.4), by
     either parcel pass: two passes locate every parcel's x~ and its drag
-    [6], [31]-[33] here; the fused pass has summed the parcels at x~ by
+    [6], [31]-[33] here (draggedSums: in the vector kernels, the sums of a
+    chunk in lanes); the fused pass has summed the parcels at x~ by
     species, segment and sign of v during the last move (nextSums_), and
     fusedSums forms the face sums from those with the drag per species and
     cell. Equation numbers [n] are those of Andrews & O'Rourke (1996).
@@ -30,6 +31,8 @@ Description
 #include "parcelCloud.H"
 #include "processorSums.H"
 #include "simdKernels.H"
+#include "simdLanes.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -55,7 +58,8 @@ void Foam::mppic1D::parcelCloud::provisionalChunk
         {
             drag ? drag_->law() : dragLaw{false, 0, false, nullptr, nullptr, 0},
             drag, gas.rhoGPadded().cdata(), gas.uFace().cdata(), dt,
-            interpolatedEps_
+            interpolatedEps_,
+            species_.size() == 1 && !parcels_.radiusPerParcel()
         };
         simdKernels::active().provisional
         (
@@ -181,11 +185,11 @@ void Foam::mppic1D::parcelCloud::twoPassSums
             fVol += vol[j];
             if (drag)
             {
-                const scalar b = 1/(1 + dt*D[j]);
-                const scalar Db = D[j]*b;
-                fR += vol[j]*b;
-                fDr += vol[j]*Db;
-                fDrv += vol[j]*Db*v[p];
+                scalar volB, volDB, volDBV;
+                dragLaw::faceTerms(dt, D[j], vol[j], v[p], volB, volDB, volDBV);
+                fR += volB;
+                fDr += volDB;
+                fDrv += volDBV;
             }
         }
     }
@@ -195,6 +199,137 @@ void Foam::mppic1D::parcelCloud::twoPassSums
     sB[kF] += fR;
     sDB[kF] += fDr;
     sDBV[kF] += fDrv;
+
+    completeSums(dt, sums);
+}
+
+
+void Foam::mppic1D::parcelCloud::parcelVolumes
+(
+    const label p0,
+    const label m,
+    scalar* vol
+) const
+{
+    // speciesVolume_: as parcelArrays::volume evaluates it, to the last bit
+    if (oneParcelVolume())
+    {
+        std::fill(vol, vol + m, speciesVolume_[0]);
+        return;
+    }
+    parcels_.volumes(p0, m, vol);
+}
+
+
+void Foam::mppic1D::parcelCloud::draggedSums
+(
+    const columnGas& gas,
+    const scalar dt,
+    parcelSums& sums
+)
+{
+    const label n = parcels_.size();
+    const scalar* x = parcels_.x().cdata();
+    const scalar* v = parcels_.v().cdata();
+    const bool drag = drag_->active();
+    const simdKernels& kernels = simdKernels::active();
+
+    scalarField& sVol = sums.volume;
+    scalarField& sB = sums.volumeB;
+    scalarField& sDB = sums.volumeDB;
+    scalarField& sDBV = volumeDBV_;
+    scalarField* face[4] = {&sVol, &sB, &sDB, &sDBV};
+    padTheta_ = 0;
+    for (scalarField* f : face)
+    {
+        *f = 0;
+    }
+    parcelD_.setSize(n);
+    scalar* D = parcelD_.data();
+
+    // theta(x~) [40] and the face sums in runs of one segment, as
+    // twoPassSums sums them: a chunk in two neighbouring segments adds its
+    // lanes' totals, others parcel by parcel
+    label seg[chunkSize];
+    scalar w[chunkSize], vol[chunkSize], t[5][chunkSize];
+    scalar lanes[2][6][8];
+    float r[chunkSize];
+    scalar* pad = padTheta_.data();
+    label kRun = 0;
+    scalar run[6] = {0, 0, 0, 0, 0, 0};
+    auto close = [&]()
+    {
+        for (label i = 0; i < 4; ++i)
+        {
+            (*face[i])[kRun] += run[i];
+        }
+        pad[kRun] += run[4];
+        pad[kRun + 1] += run[5];
+        std::fill(run, run + 6, scalar(0));
+    };
+    auto add = [&](const label k, const scalar term[6])
+    {
+        if (k != kRun)
+        {
+            close();
+            kRun = k;
+        }
+        for (label i = 0; i < 6; ++i)
+        {
+            run[i] += term[i];
+        }
+    };
+    const bool oneVolume = oneParcelVolume();
+    if (oneVolume)
+    {
+        parcelVolumes(0, chunkSize, vol);
+    }
+
+    for (label p0 = 0; p0 < n; p0 += chunkSize)
+    {
+        const label m = min(label(chunkSize), n - p0);
+        provisionalChunk
+        (
+            gas, m, x + p0, v + p0, parcels_.radii(p0, m, r), dt, seg, w,
+            D + p0
+        );
+        if (!drag)
+        {
+            std::fill(D + p0, D + p0 + m, scalar(0));
+        }
+        if (!oneVolume)
+        {
+            parcelVolumes(p0, m, vol);
+        }
+
+        label kMin, kMax;
+        kernels.dragSums
+        (
+            m, seg, w, v + p0, D + p0, vol, dt, kMin, kMax, t, lanes
+        );
+        if (kMax - kMin <= 1)
+        {
+            for (label h = 0; h <= kMax - kMin; ++h)
+            {
+                scalar total[6];
+                for (label i = 0; i < 6; ++i)
+                {
+                    total[i] = laneTotal(lanes[h][i]);
+                }
+                add(kMin + h, total);
+            }
+        }
+        else
+        {
+            for (label j = 0; j < m; ++j)
+            {
+                const scalar term[6] =
+                    {vol[j], t[0][j], t[1][j], t[2][j], t[3][j], t[4][j]};
+                add(seg[j], term);
+            }
+        }
+    }
+    close();
 
     completeSums(dt, sums);
 }

@@ -18,7 +18,8 @@ Class
 
 Description
     The parcel loops of the library (the fused kernel on a uniform column,
-    the drag per parcel at x~ and the move with it, the lane sums of
+    the drag per parcel at x~, its face sums and the move with it, the
+    lane sums of
     thetaRunSum and faceRunSum, the sort check), one
     source (simdKernelsTemplates.H over simdLanes.H) compiled once per
     instruction set, and the table of the one taken: chosen once, when
@@ -81,6 +82,9 @@ struct simdKernels
 
         //- dragVoidFraction interpolated (else the upwind cell's [33])
         bool interpolateEps;
+
+        //- Whether the m parcels share one radius (D_s then formed once)
+        bool oneRadius;
     };
 
     //- The parcel update [35], [19] of parcels whose x~ segment, weight
@@ -161,12 +165,27 @@ struct simdKernels
 
     //- On a uniform column, [35] with the D of x~ (segment k, weight w)
     //  and [19] of m parcels, reflected at the walls; the segment and
-    //  weight of x^{n+1} and the largest |v^{n+1}| so far in eight lanes
+    //  weight of x^{n+1}, the range kNewRange of those segments and the
+    //  largest |v^{n+1}| so far in eight lanes
     void (*moveDragged)
     (
         const column&, const label m, scalar* x, scalar* v, const label* k,
         const scalar* w, const scalar* D, const draggedMove&, label* kNew,
-        scalar* wNew, scalar* vMax
+        scalar* wNew, label kNewRange[2], scalar* vMax
+    );
+
+    //- The sums of m > 0 parcels of the drag per parcel (segment k of x~,
+    //  weight w, velocity v, D, volume vol): the range kMin .. kMax of k;
+    //  into t the face-sum terms [A1]-[A6] of dragLaw::faceTerms (vol b,
+    //  vol D b, vol D b v) and theta(x~)'s [40] (1 - w) vol and w vol; for
+    //  segments kMin, kMin + 1 (kMax - kMin <= 1), per segment lanes of
+    //  vol and of the five terms
+    void (*dragSums)
+    (
+        const label m, const label* k, const scalar* w, const scalar* v,
+        const scalar* D, const scalar* vol, const scalar dt, label& kMin,
+        label& kMax, scalar t[5][fusedParcelKernel::maxChunk],
+        scalar lanes[2][6][8]
     );
 
     //- mppicColumn::sorted on a uniform column: the number of parcels

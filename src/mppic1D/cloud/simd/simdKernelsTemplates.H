@@ -39,6 +39,7 @@ Description
     The drag per parcel (the Re^(2/3) term, or radii that vary within a
     species: parcelCloud's perParcelDrag_): provisional locates the x~
     of a chunk and evaluates D of the drag law (dragLaw.H) per parcel,
+    dragSums forms the terms of the sums and their lanes,
     moveDragged moves the chunk with it, each in loops that the compiler
     vectorises: the table entries of a chunk in one or two segments are
     selected from registers, the others read one by one. The operations
@@ -663,15 +664,16 @@ mppic1D_lane scalar entry
 }
 
 
-// D [6] of a parcel of the drag law: D_s of its radius, the factors of its
-// upwind cell e [33], and for the Re term [31] the S-weighted rho_G of
-// its segment's cells (lower, upper; weight w) and [32] u_G of the segment
-// (the order of the drag models' operations; Re^(2/3) from
-// dragLaw::twoThirdsPower)
+// D [6] of a parcel of the drag law: D_s of its radius (PerRadius), or
+// Ds0 (of the radius all share, or c), the factors of its upwind cell e
+// [33], and for the Re term [31] the S-weighted rho_G of its segment's
+// cells (lower, upper; weight w) and [32] u_G of the segment (the order of
+// the drag models' operations; Re^(2/3) from dragLaw::twoThirdsPower)
 template<bool PerRadius, bool Reynolds>
 mppic1D_lane scalar lawD
 (
     const dragLaw& law,
+    const scalar Ds0,
     const float r,
     const scalar v,
     const scalar w,
@@ -682,7 +684,7 @@ mppic1D_lane scalar lawD
     const scalar uG
 )
 {
-    const scalar Ds = PerRadius ? dragLaw::stokesRate(law.c, r) : law.c;
+    const scalar Ds = PerRadius ? dragLaw::stokesRate(law.c, r) : Ds0;
     if (!Reynolds)
     {
         return Ds*f1;
@@ -712,6 +714,8 @@ mppic1D_lane void lawLoop
 )
 {
     const dragLaw law = in.law;
+    const scalar Ds0 =
+        law.perRadius ? dragLaw::stokesRate(law.c, r[0]) : law.c;
     const scalar* __restrict__ f1 = law.f1;
     const scalar* __restrict__ f2 = Reynolds ? law.f2 : law.f1;
     const scalar* __restrict__ rhoG = in.rhoG;
@@ -775,7 +779,8 @@ mppic1D_lane void lawLoop
         D[j] =
             lawD<PerRadius, Reynolds>
             (
-                law, r[j], v[j], w[j], F1[j], F2[j], rLo[j], rHi[j], uG[j]
+                law, Ds0, r[j], v[j], w[j], F1[j], F2[j], rLo[j], rHi[j],
+                uG[j]
             );
     }
 }
@@ -817,6 +822,23 @@ mppic1D_lane void provisionalLoop
 }
 
 
+// The cache lines of the parcels of the next chunk, those of p0 + j0 ..
+// p0 + j0 + n - 1 of its scalars (and floats) asked for from memory (Rw 1:
+// for writing): the loops of a chunk then overlap the next one's reads
+// with their work (on its own, the processor fetches only while the
+// chunk's loads miss)
+template<class T, int Rw = 0>
+mppic1D_lane void prefetchNext(const T* p, const label j0, const label n)
+{
+    const label lineItems = 64/sizeof(T);
+    const T* q = p + fusedParcelKernel::maxChunk + j0;
+    for (label j = 0; j < n; j += lineItems)
+    {
+        __builtin_prefetch(q + j, Rw, 2);
+    }
+}
+
+
 void provisional
 (
     const simdKernels::column& col,
@@ -830,7 +852,21 @@ void provisional
     scalar* __restrict__ D
 )
 {
-    locateUniform<true>(m, x, v, col, in.dt, k, w);
+    // Located in blocks, each asking for a block of the next chunk's x, v
+    // (and radii and D where formed)
+    const label block = 32;
+    for (label j0 = 0; j0 < m; j0 += block)
+    {
+        const label n = m - j0 < block ? m - j0 : block;
+        prefetchNext(x, j0, n);
+        prefetchNext(v, j0, n);
+        if (in.drag)
+        {
+            prefetchNext(r, j0, n);
+            prefetchNext<scalar, 1>(D, j0, n);
+        }
+        locateUniform<true>(n, x + j0, v + j0, col, in.dt, k + j0, w + j0);
+    }
     if (!in.drag || m == 0)
     {
         return;
@@ -839,8 +875,11 @@ void provisional
     #define callProvisionalLoop(PerRadius, Re)                                \
         provisionalLoop<PerRadius, Re>(m, v, r, col, in, k, w, D)
 
-    if (in.law.f2) callProvisionalLoop(true, true);
-    else if (in.law.perRadius) callProvisionalLoop(true, false);
+    // D_s per parcel, or once where the parcels share a radius
+    const bool perRadius = in.law.perRadius && !in.oneRadius;
+    if (in.law.f2 && perRadius) callProvisionalLoop(true, true);
+    else if (in.law.f2) callProvisionalLoop(false, true);
+    else if (perRadius) callProvisionalLoop(true, false);
     else callProvisionalLoop(false, false);
 
     #undef callProvisionalLoop
@@ -924,12 +963,17 @@ void moveDragged
     const simdKernels::draggedMove& in,
     label* __restrict__ kNew,
     scalar* __restrict__ wNew,
+    label kNewRange[2],
     scalar* __restrict__ vMax
 )
 {
     if (m == 0)
     {
         return;
+    }
+    if (in.drag)
+    {
+        prefetchNext(D, 0, m);
     }
     label kMin, kMax;
     segmentRange(m, k, kMin, kMax);
@@ -949,9 +993,100 @@ void moveDragged
     #undef callMoveDraggedFew
     #undef callMoveDraggedLoop
 
-    // Segment and weight of x^{n+1}, the largest speed
+    // Segment and weight of x^{n+1}, their range, the largest speed
     locateUniform<false>(m, x, v, col, in.dt, kNew, wNew);
+    segmentRange(m, kNew, kNewRange[0], kNewRange[1]);
     largestSpeed(m, v, vMax);
+}
+
+
+// Lanes of the six terms of the parcels of a chunk in segments kMin,
+// kMin + 1 that lie in the lower segment (Upper false) or the upper one
+template<bool Upper>
+mppic1D_lane void segmentLaneSums
+(
+    const label m,
+    const label* __restrict__ k,
+    const label kMin,
+    const scalar* const term[6],
+    scalar lanes[6][8]
+)
+{
+    const L zero = bc(0), k0 = bc(scalar(kMin));
+    L a[6] = {zero, zero, zero, zero, zero, zero};
+    label j = 0;
+    for (; j + 8 <= m; j += 8)
+    {
+        const auto upper = simd::segmentLanes<W>(k + j) > k0;
+        for (int i = 0; i < 6; ++i)
+        {
+            const L ti = simd::load<W>(term[i] + j);
+            a[i] =
+                a[i]
+              + (Upper ? select(upper, ti, zero) : select(upper, zero, ti));
+        }
+    }
+    for (int i = 0; i < 6; ++i)
+    {
+        simd::store(lanes[i], a[i]);
+    }
+    for (label l = 0; j + l < m; ++l)
+    {
+        if ((k[j + l] > kMin) == Upper)
+        {
+            for (int i = 0; i < 6; ++i)
+            {
+                lanes[i][l] += term[i][j + l];
+            }
+        }
+    }
+}
+
+
+// The sums of the drag per parcel (parcelCloud::draggedSums): the terms
+// of dragLaw::faceTerms per parcel (vectorised), and for a chunk in
+// segments kMin, kMin + 1 (the chunk's range) per segment lanes of vol, of
+// the terms and of theta(x~)'s (1 - w) vol and w vol, one segment a loop
+// (six sums of eight lanes each: in the registers of any path)
+void dragSums
+(
+    const label m,
+    const label* __restrict__ k,
+    const scalar* __restrict__ w,
+    const scalar* __restrict__ v,
+    const scalar* __restrict__ D,
+    const scalar* __restrict__ vol,
+    const scalar dt,
+    label& kMin,
+    label& kMax,
+    scalar t[5][fusedParcelKernel::maxChunk],
+    scalar lanes[2][6][8]
+)
+{
+    segmentRange(m, k, kMin, kMax);
+    scalar* __restrict__ t0 = t[0];
+    scalar* __restrict__ t1 = t[1];
+    scalar* __restrict__ t2 = t[2];
+    scalar* __restrict__ t3 = t[3];
+    scalar* __restrict__ t4 = t[4];
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        dragLaw::faceTerms(dt, D[j], vol[j], v[j], t0[j], t1[j], t2[j]);
+        t3[j] = (1 - w[j])*vol[j];
+        t4[j] = w[j]*vol[j];
+    }
+    if (kMax - kMin > 1)
+    {
+        return;
+    }
+
+    const scalar* term[6] = {vol, t0, t1, t2, t3, t4};
+    segmentLaneSums<false>(m, k, kMin, term, lanes[0]);
+    if (kMax > kMin)
+    {
+        segmentLaneSums<true>(m, k, kMin, term, lanes[1]);
+    }
 }
 
 
@@ -1146,7 +1281,7 @@ const Foam::mppic1D::simdKernels Foam::mppic1D::mppic1D_simdTable
 {
     mppic1D_simdName, mppic1D_simdWidth, moveUniform, moveInLanes,
     thetaSegments, thetaVolumes, faceSegments, faceVolumes, provisional,
-    moveDragged, descents
+    moveDragged, dragSums, descents
 };
 
 
