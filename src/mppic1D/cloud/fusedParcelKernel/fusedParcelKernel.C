@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "fusedParcelKernel.H"
+#include "segmentSpan.H"
 #include "simdKernels.H"
 #include "parcelMotion.H"
 
@@ -133,11 +134,11 @@ Foam::label Foam::mppic1D::fusedParcelKernel::chunkCode
     const label N
 )
 {
-    label kMin = kNext[0], kMax = kNext[0], differ = 0;
-    for (label j = 0; j < m; ++j)
+    // (the scan of the segments stops at the first block past two)
+    label kMin, kMax, differ = 0;
+    if (!neighbourSegments(m, kNext, kMin, kMax))
     {
-        kMin = kNext[j] < kMin ? kNext[j] : kMin;
-        kMax = kNext[j] > kMax ? kNext[j] : kMax;
+        return -1;
     }
     if (typeId)
     {
@@ -146,7 +147,7 @@ Foam::label Foam::mppic1D::fusedParcelKernel::chunkCode
             differ |= typeId[j] ^ typeId[0];
         }
     }
-    if (differ || kMax - kMin > 1)
+    if (differ)
     {
         return -1;
     }

@@ -103,6 +103,7 @@ Foam::mppic1D::parcelCloud::parcelCloud
     nextSumsValid_(false),
     nextSumsDt_(0),
     chunkCodesValid_(false),
+    chunk_(chunkSize),
     chunksMoved_(0),
     chunksInLanes_(0)
 {}
@@ -160,9 +161,9 @@ void Foam::mppic1D::parcelCloud::volumeFraction(scalarField& theta) const
     thetaRunSum sum(pad);
     label k[chunkSize];
     scalar w[chunkSize], vol[chunkSize];
-    for (label p0 = 0; p0 < n; p0 += chunkSize)
+    for (label p0 = 0; p0 < n; p0 += chunk_)
     {
-        const label m = min(label(chunkSize), n - p0);
+        const label m = min(chunk_, n - p0);
         for (label j = 0; j < m; ++j)
         {
             k[j] = column_.segment(x[p0 + j]);
@@ -288,6 +289,26 @@ void Foam::mppic1D::parcelCloud::selectParcelPass()
     perParcelDrag_ =
         fusedRequested_ && !fused_ && !leaving_ && lawForm
      && column_.uniform();
+
+    // Chunks of the fused pass: about the parcels of a cell (a power of
+    // two, 16 to chunkSize), so that most chunks lie in one segment or two
+    // and take the one loop of lanes (moveInLanes). The number of parcels
+    // does not change in a fused run (no outlet), so a restart chooses the
+    // chunks of the run, and theta is summed in those (volumeFraction)
+    label chunk = chunkSize;
+    if (fused_)
+    {
+        const label perCell = totalParcels()/column_.nCells();
+        while (chunk > 16 && chunk > perCell)
+        {
+            chunk /= 2;
+        }
+    }
+    if (chunk != chunk_)
+    {
+        chunk_ = chunk;
+        volumeFraction(theta_);
+    }
 
     // Why the drag is not per species and cell
     const char* perParcelWhy =

@@ -223,6 +223,11 @@ private:
             labelList chunkCodes_;
             bool chunkCodesValid_;
 
+            //- Parcels per chunk of the fused pass and of theta's sums
+            //  (volumeFraction): chunkSize, or fewer for a fused pass with
+            //  few parcels a cell (selectParcelPass)
+            label chunk_;
+
             //- Per species and padded cell: 1/(1 + dt D), D/(1 + dt D) and
             //  dt D/(1 + dt D)
             scalarField dragB_, dragDb_, dragDtDb_;

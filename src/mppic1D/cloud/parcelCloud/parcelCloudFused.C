@@ -69,7 +69,7 @@ bool Foam::mppic1D::parcelCloud::sorted() const
             descents += key < last;
             last = key;
         }
-        return descents <= n/(100*chunkSize);
+        return descents <= n/(100*chunk_);
     }
 
     // Uniform column: in loops without branches (simdKernels)
@@ -78,7 +78,7 @@ bool Foam::mppic1D::parcelCloud::sorted() const
         n, parcels_.x().cdata(), parcels_.typeId().cdata(),
         column_.nCells(), species_.size(), column_.xc()[0], column_.rdx()
     );
-    return descents <= n/(100*chunkSize);
+    return descents <= n/(100*chunk_);
 }
 
 
@@ -140,7 +140,7 @@ void Foam::mppic1D::parcelCloud::fusedPass
         interp ? forcing->accHi.cdata() : nullptr,
         -1, maxParcelSpeed_
     };
-    const label nChunks = (n + chunkSize - 1)/chunkSize;
+    const label nChunks = (n + chunk_ - 1)/chunk_;
     const bool codesKnown = Move && chunkCodesValid_;
     chunkCodes_.setSize(nChunks);
     label kNew[chunkSize], kNext[chunkSize];
@@ -158,10 +158,10 @@ void Foam::mppic1D::parcelCloud::fusedPass
     thetaRunSum thetaNext(nextPadTheta_);
     faceRunSum faceNext(nextSums_, nS);
 
-    for (label p0 = 0; p0 < n; p0 += chunkSize)
+    for (label p0 = 0; p0 < n; p0 += chunk_)
     {
-        const label m = min(label(chunkSize), n - p0);
-        const label chunk = p0/chunkSize;
+        const label m = min(chunk_, n - p0);
+        const label chunk = p0/chunk_;
         if (Move)
         {
             in.code = codesKnown ? chunkCodes_[chunk] : -1;

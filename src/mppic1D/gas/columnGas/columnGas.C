@@ -161,19 +161,7 @@ void Foam::mppic1D::columnGas::stateAtN(const scalarField& theta)
     rhoGPadded_[N + 1] = rhoGPadded_[N];
 
     // Largest sound speed of the state at n (for the acoustic Courant)
-    soundSpeedMax_ = 0;
-    if (gas)
-    {
-        forAll(a, i)
-        {
-            soundSpeedMax_ =
-                max
-                (
-                    soundSpeedMax_,
-                    equationOfState_->soundSpeed(a[i], theta[i], p_[i])
-                );
-        }
-    }
+    soundSpeedMax_ = gas ? equationOfState_->maxSoundSpeed(a, theta, p_) : 0;
 
     // Gas velocity at the faces [32]; zero on the walls, M/a of the end
     // cell on an open end face (the ghost beyond it repeats the end cell)

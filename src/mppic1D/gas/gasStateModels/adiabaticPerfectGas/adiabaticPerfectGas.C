@@ -62,21 +62,29 @@ void Foam::mppic1D::gasStateModels::adiabaticPerfectGas::correct
     forAll(a, i)
     {
         const scalar eps = 1 - theta[i];
-        p[i] = pRef_*std::pow(a[i]/(eps*rhoRef_), gamma_);
+        // (rho/rhoRef)^gamma as exp(gamma ln(rho/rhoRef)): a third of the
+        // cost of pow, and as accurate near rhoRef, where ln is small
+        p[i] = pRef_*std::exp(gamma_*std::log(a[i]/(eps*rhoRef_)));
         dpda[i] = gamma_*p[i]/a[i];
         dpdtheta[i] = gamma_*p[i]/eps;
     }
 }
 
 
-Foam::scalar Foam::mppic1D::gasStateModels::adiabaticPerfectGas::soundSpeed
+Foam::scalar Foam::mppic1D::gasStateModels::adiabaticPerfectGas::maxSoundSpeed
 (
-    const scalar a,
-    const scalar theta,
-    const scalar p
+    const scalarField& a,
+    const scalarField& theta,
+    const scalarField& p
 ) const
 {
-    return std::sqrt(gamma_*p*(1 - theta)/a);
+    scalar c2Max = 0;
+    forAll(a, i)
+    {
+        const scalar c2 = gamma_*p[i]*(1 - theta[i])/a[i];
+        c2Max = c2 > c2Max ? c2 : c2Max;
+    }
+    return std::sqrt(c2Max);
 }
 
 

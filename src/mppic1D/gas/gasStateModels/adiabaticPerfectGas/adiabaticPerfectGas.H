@@ -98,11 +98,15 @@ public:
             scalarField& dpdtheta
         ) const;
 
-        virtual scalar soundSpeed
+        //- The largest of c = sqrt(gamma p eps/a): the square root of the
+        //  largest c^2 (the square root is monotonic and correctly
+        //  rounded, so the same bits as the largest c), in a loop the
+        //  compiler vectorises
+        virtual scalar maxSoundSpeed
         (
-            const scalar a,
-            const scalar theta,
-            const scalar p
+            const scalarField& a,
+            const scalarField& theta,
+            const scalarField& p
         ) const;
 };
 

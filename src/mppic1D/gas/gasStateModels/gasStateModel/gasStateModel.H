@@ -113,12 +113,13 @@ public:
             scalarField& dpdtheta
         ) const = 0;
 
-        //- Sound speed [m/s] at a, theta and pressure p
-        virtual scalar soundSpeed
+        //- Largest sound speed [m/s] over the cells of a, theta and
+        //  pressure p
+        virtual scalar maxSoundSpeed
         (
-            const scalar a,
-            const scalar theta,
-            const scalar p
+            const scalarField& a,
+            const scalarField& theta,
+            const scalarField& p
         ) const = 0;
 };
 

@@ -85,11 +85,11 @@ public:
             scalarField& dpdtheta
         ) const;
 
-        virtual scalar soundSpeed
+        virtual scalar maxSoundSpeed
         (
-            const scalar a,
-            const scalar theta,
-            const scalar p
+            const scalarField& a,
+            const scalarField& theta,
+            const scalarField& p
         ) const
         {
             return 0;
