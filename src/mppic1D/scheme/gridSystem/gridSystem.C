@@ -67,6 +67,13 @@ Foam::mppic1D::gridSystem::gridSystem
     mW_.setSize(N + 1);
     qW_.setSize(N + 1);
     wideSystem_.resize(N);
+    rh_.setSize(N + 1, Zero);
+    rAh_.setSize(N + 1, Zero);
+    for (label k = 1; k < N; ++k)
+    {
+        rh_[k] = 1/column.h()[k];
+        rAh_[k] = 1/(column.area()*column.h()[k]);
+    }
     for (label side = 0; side < 2; ++side)
     {
         endM0_[side] = 0;
@@ -87,14 +94,13 @@ void Foam::mppic1D::gridSystem::assemble
 )
 {
     const label N = column_.nCells();
-    const scalarField& h = column_.h();
-    const scalar A = column_.area();
     const bool gasActive = gas.active();
     const bool drag = cloud.drag().active();
     const bool stress = cloud.stress().active();
     const scalar rhoS = cloud.rhoS();
     const scalar gx = cloud.gx();
     const scalar rdtS = dt/rhoS;
+    const scalar rdt = 1/dt;
 
     // Gas state at n: a = eps rho_G, M, and p_a, p_theta of [21]
     const scalarField& a = gas.alphaRho();
@@ -111,9 +117,12 @@ void Foam::mppic1D::gridSystem::assemble
     // positive number, as the vectorised loop divides in every lane: with
     // the FPE trap on, 0/0 in a lane whose result is discarded would stop
     // the run. An empty face (volume 0, hence volumeB 0) divides 0 by the
-    // smallest positive double; any occupied face's volume is at least that
-    const scalar smallestVolume = std::numeric_limits<scalar>::denorm_min();
-    const scalar* __restrict__ h_ = h.cdata();
+    // smallest normal double (a subnormal divisor takes the processor many
+    // times as long, and most faces above a settled bed are empty); any
+    // occupied face's volume, a parcel's at least, is far above that
+    const scalar smallestVolume = std::numeric_limits<scalar>::min();
+    const scalar* __restrict__ rh = rh_.cdata();
+    const scalar* __restrict__ rAh = rAh_.cdata();
     const scalar* __restrict__ vol = sums.volume.cdata();
     const scalar* __restrict__ volB = sums.volumeB.cdata();
     const scalar* __restrict__ volDB = sums.volumeDB.cdata();
@@ -155,22 +164,22 @@ void Foam::mppic1D::gridSystem::assemble
         for (label k = 1; k < N; ++k)
         {
             const label l = k - 1;
-            const scalar hk = h_[k];
-            const scalar Ah = A*hk;
+            const scalar rhk = rh[k];
+            const scalar rAhk = rAh[k];
 
             // Coefficients [A1]-[A6] and theta_f [27b]
             const scalar vk = vol[k], vBk = volB[k];
             const scalar vDBk = volDB[k], mDBk = momDB[k];
             const bool occupied = vk > 0;
-            const scalar thetaF = vk/Ah;
-            const scalar C = vBk/Ah;
+            const scalar thetaF = vk*rAhk;
+            const scalar C = vBk*rAhk;
             const scalar E = occupied ? vBk/max(vk, smallestVolume) : 0;
             const scalar Df = occupied ? 1 - E : 0;
-            const scalar F = rhoS*forceDB[k]/Ah;
+            const scalar F = rhoS*forceDB[k]*rAhk;
             const scalar abar = 0.5*(aP[l] + aP[k]);
             const scalar Ac =
-                (gasDrag ? rhoS*vDBk : 0)/(Ah*(gasDrag ? abar : 1));
-            const scalar B = (drag ? rhoS*mDBk : 0)/Ah;
+                (gasDrag ? rhoS*vDBk*rAhk : 0)/(gasDrag ? abar : 1);
+            const scalar B = (drag ? rhoS*mDBk : 0)*rAhk;
             thetaFk[k] = thetaF;
             Ack[k] = Ac;
             Bk[k] = B;
@@ -188,24 +197,24 @@ void Foam::mppic1D::gridSystem::assemble
             const scalar m0Gas =
                 wM
                *(
-                    MP[k]/dt - (convP[k] - convP[l])/hk + B + abar*gx
-                  - (1 - C)*(p0P[k] - p0P[l])/hk
-                  - DfS*(t0P[k] - t0P[l])/hk
+                    MP[k]*rdt - (convP[k] - convP[l])*rhk + B + abar*gx
+                  - (1 - C)*(p0P[k] - p0P[l])*rhk
+                  - DfS*(t0P[k] - t0P[l])*rhk
                 );
             const scalar m0 = gasActive ? m0Gas : 0;
-            const scalar mLx = gasActive ? wM*(1 - C)*paP[l]/hk : 0;
+            const scalar mLx = gasActive ? wM*(1 - C)*paP[l]*rhk : 0;
             const scalar mLy =
-                gasActive ? wM*((1 - C)*pbP[l] + DfS*GL)/hk : 0;
-            const scalar mRx = gasActive ? -(wM*(1 - C)*paP[k])/hk : 0;
+                gasActive ? wM*((1 - C)*pbP[l] + DfS*GL)*rhk : 0;
+            const scalar mRx = gasActive ? -(wM*(1 - C)*paP[k])*rhk : 0;
             const scalar mRy =
-                gasActive ? -(wM*((1 - C)*pbP[k] + DfS*GR))/hk : 0;
+                gasActive ? -(wM*((1 - C)*pbP[k] + DfS*GR))*rhk : 0;
 
             // Particle correction flux [42]: Q = q0 + qL & X_l + qR & X_k
             const scalar q0 =
                 rdtS
                *(
-                    Ac*m0 - C*(p0P[k] - p0P[l])/hk
-                  - ES*(t0P[k] - t0P[l])/hk - F
+                    Ac*m0 - C*(p0P[k] - p0P[l])*rhk
+                  - ES*(t0P[k] - t0P[l])*rhk - F
                 );
             m0k[k] = m0;
             q0k[k] = q0;
@@ -213,10 +222,10 @@ void Foam::mppic1D::gridSystem::assemble
             mLk[k].y() = mLy;
             mRk[k].x() = mRx;
             mRk[k].y() = mRy;
-            qLk[k].x() = rdtS*(Ac*mLx + C*paP[l]/hk);
-            qLk[k].y() = rdtS*(Ac*mLy + (C*pbP[l] + ES*GL)/hk);
-            qRk[k].x() = rdtS*(Ac*mRx - C*paP[k]/hk);
-            qRk[k].y() = rdtS*(Ac*mRy - (C*pbP[k] + ES*GR)/hk);
+            qLk[k].x() = rdtS*(Ac*mLx + C*paP[l]*rhk);
+            qLk[k].y() = rdtS*(Ac*mLy + (C*pbP[l] + ES*GL)*rhk);
+            qRk[k].x() = rdtS*(Ac*mRx - C*paP[k]*rhk);
+            qRk[k].y() = rdtS*(Ac*mRy - (C*pbP[k] + ES*GR)*rhk);
         }
     };
     typedef std::true_type yes;
@@ -504,10 +513,10 @@ void Foam::mppic1D::gridSystem::backSubstitute
     // across face f, the stress's over the volume fraction thf
     auto acceleration = [&](const label f, const scalar thf)
     {
-        const scalar gradP = (pTilde_[f] - pTilde_[f - 1])/h[f];
+        const scalar gradP = (pTilde_[f] - pTilde_[f - 1])*rh_[f];
         const scalar gradTau =
             (stress && thf > 0)
-          ? (tauTilde_[f] - tauTilde_[f - 1])/(h[f]*thf)
+          ? (tauTilde_[f] - tauTilde_[f - 1])*rh_[f]/thf
           : 0;
         return gx - (gradP + gradTau)/rhoS;
     };

@@ -101,6 +101,10 @@ class gridSystem
             //- dt/dx
             scalarField dtDx_;
 
+            //- Per face, 1/h and 1/(A h): the face loops multiply by them
+            //  rather than divide (the column does not change)
+            scalarField rh_, rAh_;
+
             //- p~ [21] and tau~ [26] of the solve
             scalarField pTilde_, tauTilde_;
 
