@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "simdLanes.H"
+#include <cstring>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -25,8 +26,9 @@ inline void Foam::mppic1D::faceRunSum::start(const label key)
     for (label i = 0; i < 4; ++i)
     {
         f[i] += run_[i];
-        run_[i] = 0;
     }
+    // (zeroed in one store: addLanes reads the sums whole, vectorised)
+    std::memset(run_, 0, sizeof(run_));
     key_ = key;
 }
 

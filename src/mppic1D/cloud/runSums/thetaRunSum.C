@@ -26,8 +26,7 @@ Foam::mppic1D::thetaRunSum::thetaRunSum(scalarField& pad)
 :
     pad_(pad),
     k_(0),
-    lo_(0),
-    hi_(0)
+    run_{0, 0}
 {}
 
 
@@ -65,7 +64,7 @@ void Foam::mppic1D::thetaRunSum::add
     {
         scalar* __restrict__ pad = pad_.data();
         label kRun = k_;
-        scalar lo = lo_, hi = hi_;
+        scalar lo = run_[0], hi = run_[1];
         for (label j = 0; j < m; ++j)
         {
             if (k[j] != kRun)
@@ -79,8 +78,8 @@ void Foam::mppic1D::thetaRunSum::add
             hi += w[j]*vol[j];
         }
         k_ = kRun;
-        lo_ = lo;
-        hi_ = hi;
+        run_[0] = lo;
+        run_[1] = hi;
         return;
     }
 
@@ -88,8 +87,8 @@ void Foam::mppic1D::thetaRunSum::add
     scalar lanes[2][8];
     simdKernels::active().thetaVolumes(m, w, vol, lanes);
     if (kMin != k_) start(kMin);
-    lo_ += laneTotal(lanes[0]);
-    hi_ += laneTotal(lanes[1]);
+    run_[0] += laneTotal(lanes[0]);
+    run_[1] += laneTotal(lanes[1]);
 }
 
 

@@ -58,9 +58,11 @@ class thetaRunSum
         //- Padded cell sums (index = cell + 1; segment k adds to k, k + 1)
         scalarField& pad_;
 
-        //- Segment of the current run and its lower and upper sums
+        //- Segment of the current run and its lower and upper sums (one
+        //  array: start zeroes both in one store, which the vectorised
+        //  addition of both in addLanes then reads whole)
         label k_;
-        scalar lo_, hi_;
+        scalar run_[2];
 
 
     // Private Member Functions

@@ -16,15 +16,16 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "simdLanes.H"
+#include <cstring>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 inline void Foam::mppic1D::thetaRunSum::start(const label k)
 {
-    pad_[k_] += lo_;
-    pad_[k_ + 1] += hi_;
+    pad_[k_] += run_[0];
+    pad_[k_ + 1] += run_[1];
     k_ = k;
-    lo_ = hi_ = 0;
+    std::memset(run_, 0, sizeof(run_));
 }
 
 
@@ -40,8 +41,8 @@ inline void Foam::mppic1D::thetaRunSum::addLanes
 {
     const scalar W = laneTotal(w);
     if (k != k_) start(k);
-    lo_ += vol*(n - W);
-    hi_ += vol*W;
+    run_[0] += vol*(n - W);
+    run_[1] += vol*W;
 }
 
 

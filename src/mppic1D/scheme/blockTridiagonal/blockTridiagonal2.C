@@ -47,20 +47,31 @@ void Foam::mppic1D::blockTridiagonal2::solve(Field<vector2D>& x)
 
     // Forward elimination: with P_i = D_i - L_i work_{i-1},
     // work_i = P_i^-1 U_i and y_i = P_i^-1 (R_i - L_i y_{i-1}); the last
-    // row's work and y stay in registers for the next
-    tensor2D Dinv = inv(diag_[0]);
-    tensor2D w = Dinv & upper_[0];
-    vector2D y = Dinv & source_[0];
+    // row's work and y stay in registers for the next. P^-1 = adj(P)/det P,
+    // with one division a row: adj(P) U and adj(P) r are formed while
+    // the reciprocal of det P is (the chain from row to row is the
+    // latency of the solve)
+    auto eliminate = [](const tensor2D& P, const tensor2D& U,
+        const vector2D& r, tensor2D& w, vector2D& y)
+    {
+        const tensor2D adj(P.yy(), -P.xy(), -P.yx(), P.xx());
+        const scalar rDet = 1/det(P);
+        w = (adj & U)*rDet;
+        y = (adj & r)*rDet;
+    };
+    tensor2D w;
+    vector2D y;
+    eliminate(diag_[0], upper_[0], source_[0], w, y);
     work_[0] = w;
     y_[0] = y;
 
     for (label i = 1; i < n; ++i)
     {
         const tensor2D& Li = lower_[i];
-        const vector2D r = source_[i] - (Li & y);
-        Dinv = inv(diag_[i] - (Li & w));
-        w = Dinv & upper_[i];
-        y = Dinv & r;
+        eliminate
+        (
+            diag_[i] - (Li & w), upper_[i], source_[i] - (Li & y), w, y
+        );
         work_[i] = w;
         y_[i] = y;
     }
