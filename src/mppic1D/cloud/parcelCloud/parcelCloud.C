@@ -295,20 +295,23 @@ void Foam::mppic1D::parcelCloud::selectParcelPass()
     // and take the one loop of lanes (moveInLanes). The number of parcels
     // does not change in a fused run (no outlet), so a restart chooses the
     // chunks of the run, and theta is summed in those (volumeFraction)
-    label chunk = chunkSize;
+    chunk_ = chunkSize;
     if (fused_)
     {
         const label perCell = totalParcels()/column_.nCells();
-        while (chunk > 16 && chunk > perCell)
+        while (chunk_ > 16 && chunk_ > perCell)
         {
-            chunk /= 2;
+            chunk_ /= 2;
         }
     }
-    if (chunk != chunk_)
-    {
-        chunk_ = chunk;
-        volumeFraction(theta_);
-    }
+}
+
+
+void Foam::mppic1D::parcelCloud::logParcelPass() const
+{
+    const bool cellwise =
+        !drag_->active() || (drag_->cellwise() && !interpolatedEps_);
+    const bool lawForm = !drag_->active() || drag_->law().available;
 
     // Why the drag is not per species and cell
     const char* perParcelWhy =

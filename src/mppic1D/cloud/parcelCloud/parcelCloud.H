@@ -438,8 +438,12 @@ public:
             void updateTheta();
 
             //- Decide whether the pass can be fused, from the drag model
-            //  and the parcels; log the parcel pass, storage and loops
+            //  and the parcels, and the chunks of the pass: before theta
+            //  is summed (updateTheta sums it in those chunks)
             void selectParcelPass();
+
+            //- Log the parcel pass, storage and loops
+            void logParcelPass() const;
 
 
         // Stages of a step

@@ -130,11 +130,13 @@ void Foam::mppic1D::mppicColumn::initialise()
     {
         Info<< "Restart from time " << mesh.time().timeName() << ": "
             << cloud_.totalParcels() << " parcels" << nl << endl;
+        cloud_.selectParcelPass();
         cloud_.updateTheta();
     }
     else
     {
         cloud_.inject();
+        cloud_.selectParcelPass();
         cloud_.updateTheta();
         cloud_.checkInitialPacking();
         gas_.initialise(cloud_.theta());
@@ -157,7 +159,7 @@ void Foam::mppic1D::mppicColumn::initialise()
     gas_.ends().report();
     Info<< endl;
 
-    cloud_.selectParcelPass();
+    cloud_.logParcelPass();
 }
 
 
