@@ -62,8 +62,9 @@ void Foam::mppic1D::gasStateModels::adiabaticPerfectGas::correct
     forAll(a, i)
     {
         const scalar eps = 1 - theta[i];
-        // (rho/rhoRef)^gamma as exp(gamma ln(rho/rhoRef)): a third of the
-        // cost of pow, and as accurate near rhoRef, where ln is small
+        // (rho/rhoRef)^gamma as exp(gamma ln(rho/rhoRef)): 60% of the
+        // instructions of pow here, and to round-off as accurate near
+        // rhoRef, where the logarithm is small
         p[i] = pRef_*std::exp(gamma_*std::log(a[i]/(eps*rhoRef_)));
         dpda[i] = gamma_*p[i]/a[i];
         dpdtheta[i] = gamma_*p[i]/eps;
