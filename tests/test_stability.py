@@ -38,6 +38,12 @@ ROOT = os.path.join(testlib.SCRATCH, "stability")
 HOLDS = "holds"
 NOT_PHYSICAL = ("stops", "The solution is no longer finite or physical")
 OVERPACKED = ("stops", "exceeds close packing alphaPacked")
+# Far past the scheme's limit (parcel Courant 4-6, acoustic 2e4-4e4) the
+# failing step both over-packs a cell and leaves a negative gas density or
+# only one of them, as the round-off of the step has it: either check stops
+# it, at the same time
+FAILED_STEP = ("stops", ("exceeds close packing alphaPacked",
+                         "The solution is no longer finite or physical"))
 
 
 def select():
@@ -72,7 +78,7 @@ def select():
     # 5 s at most 1.1 times those of the 5 s before)
     take("sed_dt0.1")
     # at dt 1 the bed overshoots close packing as it forms (about 13 s)
-    take("sed_dt1", expect=OVERPACKED)
+    take("sed_dt1", expect=FAILED_STEP)
     # D = 1e20: no slip, the slug only sinks by the adiabatic compression of
     # the gas (4 mm), within 10%
     take("D1e20")
@@ -138,10 +144,11 @@ def select():
     take("bed1.1Umf")
     take("bed_dt0.5")
     take("bed_start")
-    # dt 1 over-packs the bed as it expands (30 s); dt 2 leaves a negative
-    # gas density in the step (not written)
+    # dt 1 over-packs the bed as it expands (30 s); dt 2 fails a step too
+    # (a negative gas density, or a cell over-packed, about 30 s; not
+    # written)
     take("bed_dt1", expect=OVERPACKED)
-    take("bed_dt2", expect=NOT_PHYSICAL)
+    take("bed_dt2", expect=FAILED_STEP)
     # above the terminal velocity (2 v_t): the bed packs against an outlet
     # that reflects (every parcel within its top 0.3 m, 100 s), or leaves through
     # one that does not, also switched on under a settled bed: inside + left
@@ -164,9 +171,10 @@ def as_expected(r, expect):
     """(outcome as expected, what was expected)."""
     if expect == HOLDS:
         return r["outcome"] == "holds", "expected to hold"
+    messages = expect[1] if isinstance(expect[1], tuple) else (expect[1],)
     return (r["outcome"].startswith("stops (FATAL)")
-            and expect[1] in (r["fatal"] or ""),
-            "expected to stop with FOAM FATAL '%s'" % expect[1])
+            and any(m in (r["fatal"] or "") for m in messages),
+            "expected to stop with FOAM FATAL '%s'" % "' or '".join(messages))
 
 
 def main():
