@@ -228,6 +228,11 @@ private:
             labelList chunkCodes_;
             bool chunkCodesValid_;
 
+            //- Parcels per chunk of the fused pass and of theta's sums
+            //  (volumeFraction): chunkSize, or fewer for a fused pass with
+            //  few parcels a cell (selectParcelPass)
+            label chunk_;
+
             //- Per species and padded cell: 1/(1 + dt D), D/(1 + dt D) and
             //  dt D/(1 + dt D)
             scalarField dragB_, dragDb_, dragDtDb_;
@@ -466,8 +471,12 @@ public:
             void updateTheta();
 
             //- Decide whether the pass can be fused, from the drag model
-            //  and the parcels; log the parcel pass, storage and loops
+            //  and the parcels, and the chunks of the pass: before theta
+            //  is summed (updateTheta sums it in those chunks)
             void selectParcelPass();
+
+            //- Log the parcel pass, storage and loops
+            void logParcelPass() const;
 
 
         // Stages of a step
