@@ -64,8 +64,8 @@ def reference(U, inventory=V, r=R, medium=MEDIUM, stress=STRESS, gas=GAS,
 def measure(case, t=None, medium=MEDIUM, stress=STRESS, p_out=P_OUT,
             inventory=V):
     """What the solver wrote at time t (default the last): cell centres and
-    faces, theta, p, the distributor pressure p_in and the pressure drop
-    (uniform cells from x = 0)."""
+    faces, theta, p, the distributor pressure p_in, the pressure drop and
+    the buoyant bed weight W (uniform cells from x = 0)."""
     t = float(foamio.times(case)[-1]) if t is None else t
     x, th = foamio.profile(case, t)
     td = os.path.join(case, foamio.time_dir(case, t))
@@ -92,7 +92,7 @@ def measure(case, t=None, medium=MEDIUM, stress=STRESS, p_out=P_OUT,
     tau_in = tau[0] - h0*stressShare
     W = medium.rho_s*g*medium.buoyancy*inventory
     return dict(t=t, x=x, xf=xf, theta=th, p=p, p_in=p_in, dp=dp,
-                tau_in=tau_in, balance_err=dp/(W - tau_in) - 1,
+                tau_in=tau_in, W=W, balance_err=dp/(W - tau_in) - 1,
                 surface=foamio.level_from_top(x, th, 0.5*th[0]))
 
 

@@ -86,8 +86,7 @@ def measure_average(case):
     m = dict(ms[-1], times=[mi["t"] for mi in ms])
     for key in ("theta", "p", "p_in", "dp", "tau_in"):
         m[key] = np.mean([mi[key] for mi in ms], axis=0)
-    W = MEDIUM.rho_s*MEDIUM.g*MEDIUM.buoyancy*V
-    m["balance_err"] = m["dp"]/(W - m["tau_in"]) - 1
+    m["balance_err"] = m["dp"]/(m["W"] - m["tau_in"]) - 1
     return m
 
 
