@@ -37,6 +37,7 @@ Description
 
 #include "fvCFD.H"
 #include "mppicColumn.H"
+#include "columnTime.H"
 #include "stepLog.H"
 #include "ReadFields.H"
 #include "timeControlFunctionObject.H"
@@ -85,7 +86,11 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
-    #include "createTime.H"
+
+    // createTime.H with Time's step names formed without an ostringstream
+    Info<< "Create time\n" << endl;
+    mppic1D::columnTime runTime(Time::controlDictName, args);
+
     #include "createColumnMesh.H"
 
     // Fields are written with writePrecision; the log needs fewer digits
