@@ -38,6 +38,7 @@ Description
 #include "fvCFD.H"
 #include "mppicColumn.H"
 #include "columnTime.H"
+#include "numberFormat.H"
 #include "stepLog.H"
 #include "ReadFields.H"
 #include "timeControlFunctionObject.H"
@@ -77,6 +78,9 @@ int main(int argc, char *argv[])
         "Transient 1D MP-PIC solver for dense particulate flows"
         " (Andrews & O'Rourke 1996)"
     );
+
+    // Every file's numbers by std::to_chars (the same text as printf's)
+    mppic1D::numberFormat::install();
 
     // -postProcess: the function objects on written times, then exit
     #define NO_CONTROL

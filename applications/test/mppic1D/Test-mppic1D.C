@@ -38,8 +38,13 @@ Description
 #include "Random.H"
 #include "SquareMatrix.H"
 #include "logLine.H"
+#include "numberFormat.H"
+#include "columnTime.H"
 #include <cstdio>
 #include <cstring>
+#include <iomanip>
+#include <limits>
+#include <sstream>
 
 using namespace Foam;
 using namespace Foam::mppic1D;
@@ -503,6 +508,118 @@ static void testLogNumbers()
 }
 
 
+// The files' numbers (numberFormat) against printf's %.*g, %.*f and %.*e
+// at the precisions of a log, a time name and a restart (6, 10, 17):
+// random mantissas over the whole range of doubles, exact binary
+// fractions (ties of the last digit), the edges; and a stream whose
+// flags are num_put's own (showpos, width) as num_put writes them
+static void testNumberFormat()
+{
+    std::ostringstream os;
+    os.imbue(std::locale(std::locale::classic(), new numberFormat));
+    std::ostringstream ref;
+    ref.imbue(std::locale::classic());
+    Random rnd(4321);
+    label n = 0, differ = 0;
+    std::string first;
+    auto compare = [&](const double x)
+    {
+        typedef std::ios_base ios;
+        const char* conv[3] = {"g", "f", "e"};
+        const ios::fmtflags fields[3] = {ios::fmtflags(0), ios::fixed,
+            ios::scientific};
+        for (const int precision : {6, 10, 17})
+        {
+            for (int f = 0; f < 3; ++f)
+            {
+                // (fixed only where printf's text is short)
+                if (f == 1 && !std::isless(std::fabs(x), 1e30)) continue;
+                char b[512];
+                const std::string spec = std::string("%.*") + conv[f];
+                std::snprintf(b, sizeof(b), spec.c_str(), precision, x);
+                os.str("");
+                os.flags(fields[f]);
+                os.precision(precision);
+                os<< x;
+                ++n;
+                if (os.str() != b)
+                {
+                    if (!differ) first = os.str() + " vs " + b;
+                    ++differ;
+                }
+            }
+        }
+        // num_put's own flags
+        os.str("");
+        ref.str("");
+        os.flags(std::ios_base::showpos);
+        ref.flags(std::ios_base::showpos);
+        os.precision(17);
+        ref.precision(17);
+        os<< std::setw(30) << x;
+        ref<< std::setw(30) << x;
+        ++n;
+        if (os.str() != ref.str())
+        {
+            if (!differ) first = os.str() + " vs " + ref.str();
+            ++differ;
+        }
+    };
+    for (label i = 0; i < 20000; ++i)
+    {
+        const double m = 1 + 9*rnd.sample01<scalar>();
+        const int e = int(rnd.position<scalar>(-307, 307));
+        compare((i % 2 ? -1 : 1)*m*std::pow(10.0, e));
+    }
+    for (int k = -1074; k <= 1022; k += 7)
+    {
+        compare(std::ldexp(1.0, k));
+        compare(-std::ldexp(3.0, k));
+    }
+    for (const double x : {0.0, -0.0, 1.0, 0.5, 2.5, 9.999995, 999999.5,
+        1e-5, 0.001, 59.999, 60.0, 0.1, 1.0/3, 1e300, 4.9e-324,
+        std::numeric_limits<double>::max(),
+        std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity(),
+        std::numeric_limits<double>::quiet_NaN()})
+    {
+        compare(x);
+    }
+    check("numberFormat.printf", differ == 0,
+        "(" + std::to_string(differ) + " of " + std::to_string(n)
+      + " numbers differ from printf's" + (differ ? ": " + first : "")
+      + ")");
+}
+
+
+// The step's time names (columnTime) against Time::timeName's
+static void testTimeNames()
+{
+    label n = 0, differ = 0;
+    std::string first;
+    for (label i = 0; i <= 100000; ++i)
+    {
+        for (const double t : {i*1e-3, i*1e-5, i*0.1 + 1e-12, i*7.3e-4})
+        {
+            char buf[64];
+            const int nc = columnTime::formatName(buf, sizeof(buf), t);
+            const std::string a(buf, nc > 0 ? nc : 0);
+            const std::string b = Time::timeName(t);
+            ++n;
+            if (a != b)
+            {
+                if (!differ) first = a + " vs " + b;
+                ++differ;
+            }
+        }
+    }
+    check("columnTime.names", differ == 0,
+        "(" + std::to_string(differ) + " of " + std::to_string(n)
+      + " names differ from Time::timeName's" + (differ ? ": " + first : "")
+      + ")");
+}
+
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
@@ -518,6 +635,8 @@ int main(int argc, char *argv[])
     testWeights(col);
     testBlockSolver();
     testLogNumbers();
+    testNumberFormat();
+    testTimeNames();
     testDrag();
 
     runTime.setDeltaT(1e-3);
