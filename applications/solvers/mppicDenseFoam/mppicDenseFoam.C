@@ -112,8 +112,8 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
-    // Each step's ExecutionTime line; the log is flushed at write times
-    // and once a second (stepLog)
+    // Each step's Time and ExecutionTime lines; the log is flushed at
+    // write times and once a second (stepLog)
     mppic1D::stepLog log(runTime);
 
     // The output fields (alpha, p, U, rho of the gas) are formed at write
@@ -129,7 +129,7 @@ int main(int argc, char *argv[])
             fieldsEachStep = fieldsReadEachStep(runTime);
         }
 
-        Info<< "Time = " << runTime.timeName() << nl << nl;
+        log.beginStep();
 
         column.evolve();
         if (fieldsEachStep || runTime.writeTime())

@@ -83,6 +83,14 @@ Foam::mppic1D::stepLog::stepLog(const Time& runTime)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::mppic1D::stepLog::beginStep() const
+{
+    logLine line;
+    line<< "Time = " << runTime_.timeName().c_str() << "\n\n";
+    static_cast<OSstream&>(Info)<< line;
+}
+
+
 void Foam::mppic1D::stepLog::endStep()
 {
     const clock::time_point now = clock::now();

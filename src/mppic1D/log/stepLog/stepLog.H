@@ -17,9 +17,10 @@ Class
     Foam::mppic1D::stepLog
 
 Description
-    The closing lines of each time step's log, as Time::printExecutionTime
+    The opening line of each time step's log ("Time = ...", as OpenFOAM's
+    solvers write it) and its closing lines, as Time::printExecutionTime
     writes them ("ExecutionTime = ... s  ClockTime = ... s"), at a fraction
-    of its cost. A step of a small column takes microseconds, and
+    of their cost: each is one write of a logLine to the stream. A step of a small column takes microseconds, and
     printExecutionTime makes two system calls a step: times() for the CPU
     time and the write of its flush. Here:
       - the CPU time is read again only once a clock tick (1/100 s) of
@@ -92,6 +93,9 @@ public:
 
 
     // Member Functions
+
+        //- Write the step's "Time = " line (and the blank line after it)
+        void beginStep() const;
 
         //- Write the step's ExecutionTime and ClockTime lines; flush at
         //  write times and when flushInterval has passed
