@@ -58,7 +58,8 @@ Foam::mppic1D::columnMesh::columnMesh(const fvMesh& mesh)
     area_(0),
     crossCentre_(Zero),
     uniform_(false),
-    rdx_(0)
+    rdx_(0),
+    dxMin_(0)
 {
     const label nLocal = mesh.nCells();
     const label nCells = returnReduce(nLocal, sumOp<label>());
@@ -207,6 +208,7 @@ Foam::mppic1D::columnMesh::columnMesh(const fvMesh& mesh)
         rdx_ = 1/dxMean;
     }
     rh_ = 1/h_;
+    dxMin_ = min(dx_);
 
     // Hat weight tables: adding the zero offset inside leaves
     // (x - xc_{k-1})/h_k exact

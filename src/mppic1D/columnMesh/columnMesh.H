@@ -117,6 +117,9 @@ class columnMesh
         //- Inverse width of a uniform mesh
         scalar rdx_;
 
+        //- Smallest cell width (the Courant numbers' of the log)
+        scalar dxMin_;
+
 
     // Private Member Functions
 
@@ -160,6 +163,9 @@ public:
 
             //- Inverse cell width of a uniform column
             scalar rdx() const { return rdx_; }
+
+            //- Smallest cell width
+            scalar dxMin() const { return dxMin_; }
 
             //- Position in space of axial coordinate x
             vector position(const scalar x) const;

@@ -111,16 +111,6 @@ int Foam::mppic1D::logLine::formatG(char* buf, const double x)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::mppic1D::logLine& Foam::mppic1D::logLine::operator<<(const char* s)
-{
-    const int n = int(std::strlen(s));
-    const int m = n < capacity - 1 - size_ ? n : capacity - 1 - size_;
-    std::memcpy(text_ + size_, s, m);
-    size_ += m;
-    return *this;
-}
-
-
 Foam::mppic1D::logLine& Foam::mppic1D::logLine::operator<<(const double x)
 {
     if (size_ + 24 < capacity)

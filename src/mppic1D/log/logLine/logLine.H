@@ -37,6 +37,7 @@ SourceFiles
 
 #include "scalar.H"
 #include "OSstream.H"
+#include <cstring>
 
 namespace Foam
 {
@@ -83,16 +84,30 @@ public:
             return text_;
         }
 
-        logLine& operator<<(const char* s);
+        //- The text so far and its length
+        const char* data() const { return text_; }
+        int size() const { return size_; }
+
+        //- Append s (inline: the length of a literal is known when
+        //  compiled)
+        logLine& operator<<(const char* s)
+        {
+            const int n = int(std::strlen(s));
+            const int m = n < capacity - 1 - size_ ? n : capacity - 1 - size_;
+            std::memcpy(text_ + size_, s, m);
+            size_ += m;
+            return *this;
+        }
+
         logLine& operator<<(const double x);
 };
 
 
 //- Write the line's text (straight to the std::ostream: Ostream's
 //  write of a string counts its newlines first, a pass over the text)
-inline OSstream& operator<<(OSstream& os, logLine& line)
+inline OSstream& operator<<(OSstream& os, const logLine& line)
 {
-    os.stdStream() << line.c_str();
+    os.stdStream().write(line.data(), line.size());
     return os;
 }
 

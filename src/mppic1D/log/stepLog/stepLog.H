@@ -20,9 +20,10 @@ Description
     The opening line of each time step's log ("Time = ...", as OpenFOAM's
     solvers write it) and its closing lines, as Time::printExecutionTime
     writes them ("ExecutionTime = ... s  ClockTime = ... s"), at a fraction
-    of their cost: each is one write of a logLine to the stream. A step of a small column takes microseconds, and
-    printExecutionTime makes two system calls a step: times() for the CPU
-    time and the write of its flush. Here:
+    of their cost: each is one write of a logLine to the stream. A step of
+    a small column takes microseconds, and printExecutionTime makes two
+    system calls a step: times() for the CPU time and the write of its
+    flush. Here:
       - the CPU time is read again only once a clock tick (1/100 s) of
         wall time has passed since the last reading (the steady clock
         needs no system call). times() counts in whole ticks, so the

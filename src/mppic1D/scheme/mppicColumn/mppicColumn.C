@@ -219,7 +219,7 @@ void Foam::mppic1D::mppicColumn::checkFinite() const
 void Foam::mppic1D::mppicColumn::logStep(const scalar dt) const
 {
     // Courant numbers, volume fraction range, grid solve
-    const scalar dxMin = min(column_.dx());
+    const scalar dxMin = column_.dxMin();
     const scalar CoGas = gas_.maxFaceSpeed(), CoAc = gas_.soundSpeedMax();
     const scalarField& theta = cloud_.theta();
     logLine line;

@@ -79,13 +79,33 @@ Foam::scalar Foam::mppic1D::gasStateModels::adiabaticPerfectGas::maxSoundSpeed
     const scalarField& p
 ) const
 {
-    scalar c2Max = 0;
-    forAll(a, i)
+    // Four running maxima: one is a chain through every cell, the loop's
+    // latency. The largest c2 above 0 is the same value in whatever order
+    // the cells are taken (a NaN is never taken)
+    const label n = a.size();
+    scalar c2Max[4] = {0, 0, 0, 0};
+    label i = 0;
+    auto take = [&](const label j, scalar& m)
     {
-        const scalar c2 = gamma_*p[i]*(1 - theta[i])/a[i];
-        c2Max = c2 > c2Max ? c2 : c2Max;
+        const scalar c2 = gamma_*p[j]*(1 - theta[j])/a[j];
+        m = c2 > m ? c2 : m;
+    };
+    for (; i + 4 <= n; i += 4)
+    {
+        for (label j = 0; j < 4; ++j)
+        {
+            take(i + j, c2Max[j]);
+        }
     }
-    return std::sqrt(c2Max);
+    for (; i < n; ++i)
+    {
+        take(i, c2Max[0]);
+    }
+    for (label j = 1; j < 4; ++j)
+    {
+        c2Max[0] = c2Max[j] > c2Max[0] ? c2Max[j] : c2Max[0];
+    }
+    return std::sqrt(c2Max[0]);
 }
 
 
