@@ -41,6 +41,7 @@ Foam::mppic1D::gridSystem::gridSystem
     (
         getLabelInRangeOrDefault(cloudDict, "stressIterations", 0, 0, 100)
     ),
+    dtOfDtDx_(0),
     residual_(0),
     filtered_(false)
 {
@@ -642,9 +643,13 @@ void Foam::mppic1D::gridSystem::solve
     }
 
     // dt/dx per cell (each used three times)
-    forAll(dtDx_, i)
+    if (dt != dtOfDtDx_)
     {
-        dtDx_[i] = dt/dx[i];
+        forAll(dtDx_, i)
+        {
+            dtDx_[i] = dt/dx[i];
+        }
+        dtOfDtDx_ = dt;
     }
 
     // Explicit upwind convective term [16] per cell

@@ -98,8 +98,9 @@ class gridSystem
             //- Explicit upwind convective flux of [16]
             scalarField convection_;
 
-            //- dt/dx
+            //- dt/dx, and the dt it is of (formed again when dt changes)
             scalarField dtDx_;
+            scalar dtOfDtDx_;
 
             //- Per face, 1/h and 1/(A h): the face loops multiply by them
             //  rather than divide (the column does not change)
