@@ -70,6 +70,33 @@ static std::string num(const scalar x)
 }
 
 
+//- Texts against their reference (printf's, Time's): how many differ and
+//  the first that does
+struct textComparison
+{
+    label n = 0, differ = 0;
+    std::string first;
+
+    void operator()(const std::string& a, const std::string& b)
+    {
+        ++n;
+        if (a != b)
+        {
+            if (!differ) first = a + " vs " + b;
+            ++differ;
+        }
+    }
+
+    //- Check that none differ; what names the texts and the reference
+    void check(const std::string& name, const std::string& what) const
+    {
+        ::check(name, differ == 0,
+            "(" + std::to_string(differ) + " of " + std::to_string(n) + " "
+          + what + (differ ? ": " + first : "") + ")");
+    }
+};
+
+
 //- Write the dictionaries of one configuration into constant/
 static void writeCase
 (
@@ -468,20 +495,13 @@ static void testStokesRelaxation(Time& runTime, const fvMesh& mesh)
 static void testLogNumbers()
 {
     Random rnd(1234);
-    label n = 0, differ = 0;
-    std::string first;
+    textComparison texts;
     auto compare = [&](const double x)
     {
         char a[32], b[32];
         const int na = logLine::formatG(a, x);
-        a[na] = '\0';
         std::snprintf(b, sizeof(b), "%g", x);
-        ++n;
-        if (std::strcmp(a, b) != 0)
-        {
-            if (!differ) first = std::string(a) + " vs " + b;
-            ++differ;
-        }
+        texts(std::string(a, na), b);
     };
     for (label i = 0; i < 400000; ++i)
     {
@@ -501,10 +521,7 @@ static void testLogNumbers()
     {
         compare(x);
     }
-    check("logLine.printfG", differ == 0,
-        "(" + std::to_string(differ) + " of " + std::to_string(n)
-      + " numbers differ from printf's %g" + (differ ? ": " + first : "")
-      + ")");
+    texts.check("logLine.printfG", "numbers differ from printf's %g");
 }
 
 
@@ -520,8 +537,7 @@ static void testNumberFormat()
     std::ostringstream ref;
     ref.imbue(std::locale::classic());
     Random rnd(4321);
-    label n = 0, differ = 0;
-    std::string first;
+    textComparison texts;
     auto compare = [&](const double x)
     {
         typedef std::ios_base ios;
@@ -541,12 +557,7 @@ static void testNumberFormat()
                 os.flags(fields[f]);
                 os.precision(precision);
                 os<< x;
-                ++n;
-                if (os.str() != b)
-                {
-                    if (!differ) first = os.str() + " vs " + b;
-                    ++differ;
-                }
+                texts(os.str(), b);
             }
         }
         // num_put's own flags
@@ -558,12 +569,7 @@ static void testNumberFormat()
         ref.precision(17);
         os<< std::setw(30) << x;
         ref<< std::setw(30) << x;
-        ++n;
-        if (os.str() != ref.str())
-        {
-            if (!differ) first = os.str() + " vs " + ref.str();
-            ++differ;
-        }
+        texts(os.str(), ref.str());
     };
     for (label i = 0; i < 20000; ++i)
     {
@@ -585,38 +591,24 @@ static void testNumberFormat()
     {
         compare(x);
     }
-    check("numberFormat.printf", differ == 0,
-        "(" + std::to_string(differ) + " of " + std::to_string(n)
-      + " numbers differ from printf's" + (differ ? ": " + first : "")
-      + ")");
+    texts.check("numberFormat.printf", "numbers differ from printf's");
 }
 
 
 // The step's time names (columnTime) against Time::timeName's
 static void testTimeNames()
 {
-    label n = 0, differ = 0;
-    std::string first;
+    textComparison texts;
     for (label i = 0; i <= 100000; ++i)
     {
         for (const double t : {i*1e-3, i*1e-5, i*0.1 + 1e-12, i*7.3e-4})
         {
             char buf[64];
             const int nc = columnTime::formatName(buf, sizeof(buf), t);
-            const std::string a(buf, nc > 0 ? nc : 0);
-            const std::string b = Time::timeName(t);
-            ++n;
-            if (a != b)
-            {
-                if (!differ) first = a + " vs " + b;
-                ++differ;
-            }
+            texts(std::string(buf, nc > 0 ? nc : 0), Time::timeName(t));
         }
     }
-    check("columnTime.names", differ == 0,
-        "(" + std::to_string(differ) + " of " + std::to_string(n)
-      + " names differ from Time::timeName's" + (differ ? ": " + first : "")
-      + ")");
+    texts.check("columnTime.names", "names differ from Time::timeName's");
 }
 
 

@@ -84,6 +84,9 @@ public:
             return text_;
         }
 
+        //- Start the line again, empty
+        void clear() { size_ = 0; }
+
         //- The text so far and its length
         const char* data() const { return text_; }
         int size() const { return size_; }

@@ -16,7 +16,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "stepLog.H"
-#include "logLine.H"
 #include <csignal>
 #include <cstdio>
 
@@ -60,6 +59,9 @@ Foam::mppic1D::stepLog::stepLog(const Time& runTime)
     runTime_(runTime),
     cpuTime_(runTime.elapsedCpuTime()),
     cpuRead_(clock::now()),
+    closing_(),
+    closingCpu_(-1),
+    closingClock_(-1),
     flushed_(cpuRead_),
     lastStep_(cpuRead_),
     stepTime_(0),
@@ -109,10 +111,16 @@ void Foam::mppic1D::stepLog::endStep()
         cpuRead_ = now;
     }
 
-    logLine line;
-    line<< "ExecutionTime = " << cpuTime_ << " s  ClockTime = "
-        << runTime_.elapsedClockTime() << " s\n\n";
-    static_cast<OSstream&>(Info)<< line;
+    const scalar clockTime = runTime_.elapsedClockTime();
+    if (cpuTime_ != closingCpu_ || clockTime != closingClock_)
+    {
+        closing_.clear();
+        closing_<< "ExecutionTime = " << cpuTime_ << " s  ClockTime = "
+            << clockTime << " s\n\n";
+        closingCpu_ = cpuTime_;
+        closingClock_ = clockTime;
+    }
+    static_cast<OSstream&>(Info)<< closing_;
 
     if (runTime_.writeTime() || since(flushed_) >= flushInterval)
     {

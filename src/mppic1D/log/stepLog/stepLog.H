@@ -43,6 +43,7 @@ SourceFiles
 #define mppic1D_stepLog_H
 
 #include "Time.H"
+#include "logLine.H"
 #include <chrono>
 
 namespace Foam
@@ -65,6 +66,13 @@ class stepLog
         //- The last reading of the CPU time, and when it was taken
         scalar cpuTime_;
         clock::time_point cpuRead_;
+
+        //- The closing lines and the CPU and clock times they give: both
+        //  change once a clock tick at most, so the lines are formed
+        //  again only then
+        logLine closing_;
+        scalar closingCpu_;
+        scalar closingClock_;
 
         //- When the log was last flushed
         clock::time_point flushed_;
