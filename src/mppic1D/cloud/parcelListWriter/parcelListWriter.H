@@ -34,6 +34,7 @@ Description
 #include "vector.H"
 
 #include <charconv>
+#include <cstdint>
 #include <cstring>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -60,6 +61,19 @@ class parcelListWriter
 
     const int precision_;
 
+    //- The text of the last number written in each place of a value (a
+    //  scalar's one, a vector's three) and that number's bits: a parcel
+    //  list repeats many numbers (a species' diameter and nParticle, the
+    //  cross-section's position, the zero transverse velocity), copied
+    //  rather than formed again
+    struct lastNumber
+    {
+        std::uint64_t bits;
+        int size;
+        char text[32];
+    };
+    lastNumber last_[3];
+
     void flushBuffer(const bool raw)
     {
         if (raw) os_.writeRaw(buf_, used_);
@@ -83,6 +97,10 @@ public:
         used_(0),
         precision_(os_.precision())
     {
+        for (lastNumber& l : last_)
+        {
+            l.size = 0;
+        }
         io.writeHeader(os_, className);
     }
 
@@ -166,13 +184,32 @@ public:
 
 private:
 
-    void append(const Foam::scalar v)
+    //- Number v in place i of its value
+    void append(const Foam::scalar v, const int i = 0)
     {
-        used_ = std::to_chars
-        (
-            buf_ + used_, buf_ + bufSize_, v,
-            std::chars_format::general, precision_
-        ).ptr - buf_;
+        lastNumber& l = last_[i];
+        std::uint64_t bits;
+        std::memcpy(&bits, &v, sizeof(bits));
+        if (l.size == 0 || bits != l.bits)
+        {
+            // (at most 25 characters: %.*g of 17 digits; the buffer has
+            // 128 free when a value is appended)
+            const int n = std::to_chars
+            (
+                buf_ + used_, buf_ + bufSize_, v,
+                std::chars_format::general, precision_
+            ).ptr - (buf_ + used_);
+            if (n <= int(sizeof(l.text)))
+            {
+                l.bits = bits;
+                l.size = n;
+                std::memcpy(l.text, buf_ + used_, n);
+            }
+            used_ += n;
+            return;
+        }
+        std::memcpy(buf_ + used_, l.text, l.size);
+        used_ += l.size;
     }
 
     void append(const Foam::label v)
@@ -183,11 +220,11 @@ private:
     void append(const Foam::vector& v)
     {
         buf_[used_++] = '(';
-        append(v.x());
+        append(v.x(), 0);
         buf_[used_++] = ' ';
-        append(v.y());
+        append(v.y(), 1);
         buf_[used_++] = ' ';
-        append(v.z());
+        append(v.z(), 2);
         buf_[used_++] = ')';
     }
 };
