@@ -166,7 +166,7 @@ CASES = [
     bad("unknownStressInterpolation", CP, [("rho             1000;",
                                             "rho 1000; stressInterpolation smooth;")],
         keyword="stressInterpolation", values=["smooth"],
-        valid=["face", "sparse", "linear", "filtered"]),
+        valid=["face", "sparse", "linear", "filtered", "conservative"]),
     bad("filterResponseOutOfRange", CP,
         [("rho             1000;", "rho 1000; stressInterpolation filtered;"
           " filteredCoeffs { filterResponse 1.5; }")],
@@ -175,6 +175,14 @@ CASES = [
         [("rho             1000;", "rho 1000; stressInterpolation filtered;"
           " filteredCoeffs { selfForceCap -1; }")],
         scope="filteredCoeffs", keyword="selfForceCap", values=[-1]),
+    bad("narrowWeightOutOfRange", CP,
+        [("rho             1000;", "rho 1000; stressInterpolation conservative;"
+          " conservativeCoeffs { narrowWeight 2; }")],
+        scope="conservativeCoeffs", keyword="narrowWeight", values=[2]),
+    bad("denseAboveBelowDiluteBelow", CP,
+        [("rho             1000;", "rho 1000; stressInterpolation conservative;"
+          " conservativeCoeffs { diluteBelow 0.1; denseAbove 0.05; }")],
+        scope="conservativeCoeffs", keyword="denseAbove", values=[0.05]),
     bad("unknownDragVoidFraction", CP, [("rho             1000;",
                                          "rho 1000; dragVoidFraction centred;")],
         keyword="dragVoidFraction", values=["centred"],
@@ -222,6 +230,10 @@ CASES = [
              "rho 1000;\nstressInterpolation filtered;\n"
              "filteredCoeffs { filterRespons 0.2; }", "filteredCoeffs",
              "filterRespons", ["filterResponse", "selfForceCap"]),
+    misspelt("misspeltConservativeCoeff", CP, "rho             1000;",
+             "rho 1000;\nstressInterpolation conservative;\n"
+             "conservativeCoeffs { denseAbov 0.2; }", "conservativeCoeffs",
+             "denseAbov", ["denseAbove", "diluteBelow"]),
     misspelt("misspeltSortInterval", CP, "rho             1000;",
              "rho 1000;\nsortIntervall 5;", "",
              "sortIntervall", ["sortInterval"]),

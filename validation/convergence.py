@@ -104,6 +104,10 @@ SCHEMES = [
     ("filtered", "stressInterpolation filtered (filterResponse 0.1, "
      "selfForceCap 0.9), damping none",
      {"stressInterpolation": "filtered", "damping": {"type": "none"}}),
+    ("conservative", "stressInterpolation conservative, dragVoidFraction "
+     "interpolated, damping none",
+     {"stressInterpolation": "conservative", "dragVoidFraction": "interpolated",
+      "damping": {"type": "none"}}),
 ]
 #: couplings run by the fine and bed sweeps (--schemes; None: all)
 RUN_SCHEMES = None

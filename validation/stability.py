@@ -1104,6 +1104,21 @@ def matrix():
                               "alphaPacked": 0.7},
                       cloud={"stressInterpolation": "filtered"},
                       checks=sediment_checks(early=False) + [max_speed]))
+    # the conservative coupling (doc/scheme.md 5.2.2) on the same beds,
+    # every parcel's speed checked: the lone parcels of the P_s 500 tail
+    # included
+    for ps in (50, 500):
+        add(base_spec(name="Ps%g_conservative" % ps, group="coefficients",
+                      what="Ps = %g, stressInterpolation conservative, "
+                      "dragVoidFraction interpolated, to 60 s" % ps,
+                      stress={"type": "HarrisCrighton", "Ps": ps,
+                              "alphaPacked": 0.7},
+                      cloud=CONSERVATIVE,
+                      checks=sediment_checks(early=False) + [max_speed]))
+    add(base_spec(name="sed_long_conservative", group="coefficients",
+                  what="problem 8, stressInterpolation conservative, "
+                  "dragVoidFraction interpolated, 60 s", cloud=CONSERVATIVE,
+                  checks=sediment_checks(early=True) + [max_speed]))
     # ... and what the blend costs where the face force is right: problem 8
     for force in ("sparse", "linear", "filtered"):
         add(base_spec(name="sed_long_%s" % force, group="coefficients",
@@ -1112,12 +1127,13 @@ def matrix():
                       checks=sediment_checks(early=True)))
     # 1600 cells, 20 parcels per cell in the slug: the face force lets the
     # parcels gather into every other segment
-    for force in ("face", "sparse", "linear", "filtered"):
+    for force in ("face", "sparse", "linear", "filtered", "conservative"):
         add(base_spec(name="fine1600_%s" % force, group="sampling",
                       what="1600 cells, 16000 parcels, stressInterpolation "
                       "%s, 1 s" % force, cells=1600, endTime=1,
                       writeInterval=0.25, dt=1e-3,
-                      cloud={"stressInterpolation": force},
+                      cloud=CONSERVATIVE if force == "conservative"
+                      else {"stressInterpolation": force},
                       injection=[{"species": "particles", "nParcels": 16000,
                                   "start": 0.5, "end": 1.0,
                                   "nParticle": 47746.0*500/16000}],
@@ -1284,7 +1300,23 @@ def open_end_rows(add):
                  what="bed at 2 v_t, particles reflect, stressInterpolation "
                  "filtered, 100 s",
                  checks=[packed_at_outlet, packed_bed_pressure]))
+    # ... and the conservative coupling
+    add(bed_spec(name="bed0.9Umf_conservative", group=g, U=0.9*U_MF,
+                 cloud=CONSERVATIVE, what="bed at 0.9 U_mf, "
+                 "stressInterpolation conservative, dragVoidFraction "
+                 "interpolated, 120 s",
+                 checks=[bed_balance, bed_surface, at_rest, max_speed]))
+    add(bed_spec(name="bed2vt_reflect_conservative", group=g, U=0.2,
+                 endTime=100, writeInterval=10, cloud=CONSERVATIVE,
+                 what="bed at 2 v_t, particles reflect, stressInterpolation "
+                 "conservative, dragVoidFraction interpolated, 100 s",
+                 checks=[packed_at_outlet, packed_bed_pressure]))
 
+
+# The conservative coupling (doc/scheme.md 5.2.2) with the drag void
+# fraction it is used with
+CONSERVATIVE = {"stressInterpolation": "conservative",
+                "dragVoidFraction": "interpolated"}
 
 # Collision damping and other settings on the hard cases (the rows
 # "<name>_<tag>"): tag, description, cloudProperties entries, group.
@@ -1296,6 +1328,8 @@ DAMPED = [
      "damping"),
     ("filtered", "stressInterpolation filtered",
      {"stressInterpolation": "filtered"}, "filtered coupling"),
+    ("conservative", "stressInterpolation conservative, dragVoidFraction "
+     "interpolated", CONSERVATIVE, "conservative coupling"),
 ]
 
 

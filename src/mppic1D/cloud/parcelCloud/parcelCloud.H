@@ -495,6 +495,18 @@ public:
                 parcelSums& sums
             );
 
+            //- After formSums, for stressInterpolation conservative: the
+            //  sums of vol_p and vol_p b_p times each parcel's weights on
+            //  its segment's lower and upper neighbouring face (narrow
+            //  hat share beta; section 5.2.2), over all processors
+            void formWeightSums
+            (
+                const columnGas& gas,
+                const scalar dt,
+                const scalar beta,
+                parcelSums& sums
+            ) const;
+
             //- Parcel update [35], [19] with the grid solve's forcing,
             //  theta^{n+1}, and the collision damping where there is one
             void move

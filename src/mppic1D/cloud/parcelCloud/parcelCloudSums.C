@@ -29,6 +29,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "parcelCloud.H"
+#include "stressInterpolation.H"
 #include "processorSums.H"
 #include "simdKernels.H"
 #include "simdLanes.H"
@@ -407,6 +408,68 @@ void Foam::mppic1D::parcelCloud::completeSums
     forAll(sums.thetaTilde, i)
     {
         sums.thetaTilde[i] = padTheta_[i + 1]/(A*column_.dx()[i]);
+    }
+}
+
+
+void Foam::mppic1D::parcelCloud::formWeightSums
+(
+    const columnGas& gas,
+    const scalar dt,
+    const scalar beta,
+    parcelSums& sums
+) const
+{
+    // doc/scheme.md section 5.2.2: a pass of its own over the parcels at
+    // x~, with the segment, weight and D_p as the other sums have them
+    const label N = column_.nCells();
+    const label n = parcels_.size();
+    const scalarField& x = parcels_.x();
+    const scalarField& v = parcels_.v();
+    const bool drag = drag_->active();
+    scalarField* f[4] =
+        {&sums.volumeLo, &sums.volumeHi, &sums.volumeBLo, &sums.volumeBHi};
+    for (scalarField* s : f)
+    {
+        s->setSize(N + 1);
+        *s = 0;
+    }
+    scalar* sLo = sums.volumeLo.data();
+    scalar* sHi = sums.volumeHi.data();
+    scalar* sBLo = sums.volumeBLo.data();
+    scalar* sBHi = sums.volumeBHi.data();
+    scalar vol[chunkSize], w[chunkSize], D[chunkSize];
+    float r[chunkSize];
+    label seg[chunkSize];
+    for (label p0 = 0; p0 < n; p0 += chunkSize)
+    {
+        const label m = min(label(chunkSize), n - p0);
+        provisionalChunk
+        (
+            gas, m, &x[p0], &v[p0], parcels_.radii(p0, m, r), dt, seg, w, D
+        );
+        parcelVolumes(p0, m, vol);
+        for (label j = 0; j < m; ++j)
+        {
+            const label k = seg[j];
+            // The half cells' parcels are left out, as of [A1]-[A6]
+            if (k < 1 || k > N - 1) continue;
+            scalar lo, hi;
+            stressInterpolation::parcelWeights(beta, w[j], lo, hi);
+            // vol b as dragLaw::faceTerms forms it
+            const scalar vb = drag ? vol[j]*(1/(1 + dt*D[j])) : vol[j];
+            sLo[k] += vol[j]*lo;
+            sHi[k] += vol[j]*hi;
+            sBLo[k] += vb*lo;
+            sBHi[k] += vb*hi;
+        }
+    }
+    if (Pstream::parRun())
+    {
+        for (scalarField* s : f)
+        {
+            sumOverProcessors(*s);
+        }
     }
 }
 

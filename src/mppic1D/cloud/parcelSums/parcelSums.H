@@ -29,6 +29,13 @@ Description
         momentumDB   sum vol_p D_p b_p (v_p + dt gx)  [A2]
         forceDB      sum vol_p (D_p b_p v_p - gx b_p) [A6]
 
+    With stressInterpolation conservative (section 5.2.2) also, with lo_p and
+    hi_p the parcel's weights on the lower and the upper neighbouring face
+    (stressInterpolation::parcelWeights):
+
+        volumeLo, volumeHi     sum vol_p lo_p, sum vol_p hi_p
+        volumeBLo, volumeBHi   sum vol_p b_p lo_p, sum vol_p b_p hi_p
+
     (gx: signed axial gravity, so the paper's v - dt g is v + dt gx.) The
     wall faces 0 and N hold zero: the half cells' parcels are left out of
     [A1]-[A6] (section 4.2). The sums are over all processors.
@@ -58,6 +65,10 @@ struct parcelSums
 
     //- Per face (N + 1): the sums of the class description
     scalarField volume, volumeB, volumeDB, momentumDB, forceDB;
+
+    //- Per face: the continuous stress force's weighted sums (empty
+    //  unless stressInterpolation conservative)
+    scalarField volumeLo, volumeHi, volumeBLo, volumeBHi;
 
     //- Size for a column of N cells
     void setSize(const label N)

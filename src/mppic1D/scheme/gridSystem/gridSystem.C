@@ -323,10 +323,9 @@ void Foam::mppic1D::gridSystem::assembleFiltered
 
     for (label k = 1; k < N; ++k)
     {
-        scalar w[3];
-        interpolation.segmentWeights(k, N, w);
+        const FixedList<scalar, 3>& sV = shareV_[k];
+        const FixedList<scalar, 3>& sB = shareB_[k];
         const scalar Ac = coeffA_[k];
-        const scalar C = coeffC_[k];
         const scalar wM = dt/(1 + dt*Ac);
 
         // Slots c = 0 .. 3 are the cells k-2 .. k+1
@@ -335,20 +334,20 @@ void Foam::mppic1D::gridSystem::assembleFiltered
         for (label o = -1; o <= 1; ++o)
         {
             const label f = k + o;
-            if (!(w[o + 1] > 0)) continue;
+            if (!(sV[o + 1] > 0)) continue;
             const scalar dtau = (t0[f] - t0[f - 1])/h[f];
             const scalar GHi = G[f]/h[f], GLo = G[f - 1]/h[f];
             const label cHi = f - k + 2, cLo = cHi - 1;
 
             // [36]: the drag-coupled part of the parcels' stress force
             const scalar mc =
-                gasActive ? wM*w[o + 1]*(thetaF_[k] - C)*inv[f] : 0;
+                gasActive ? wM*(sV[o + 1] - sB[o + 1])*rAh_[k]*inv[f] : 0;
             m0S -= mc*dtau;
             mS[cHi].y() -= mc*GHi;
             mS[cLo].y() += mc*GLo;
 
             // [42]: the part of it the parcels keep
-            const scalar qc = rdtS*w[o + 1]*C*inv[f];
+            const scalar qc = rdtS*sB[o + 1]*rAh_[k]*inv[f];
             q0S -= qc*dtau;
             qS[cHi].y() -= qc*GHi;
             qS[cLo].y() += qc*GLo;
@@ -578,6 +577,8 @@ void Foam::mppic1D::gridSystem::backSubstitute
         acc[endSeg[side]] = acceleration(f, filtered_ ? 0 : thf);
     }
 
+    forcing.interpolated = false;
+
     // The filtered stress force (section 5.2.1), added to the pressure
     // gradient's acceleration above: segment k (the end half segments as
     // their neighbours 1 and N-1) feels the stress accelerations of faces
@@ -590,20 +591,10 @@ void Foam::mppic1D::gridSystem::backSubstitute
             aS[j] =
                -(tauTilde_[j] - tauTilde_[j - 1])/h[j]*invThetaStar_[j]/rhoS;
         }
-        for (label k = 0; k <= N; ++k)
-        {
-            const label kW = min(max(k, label(1)), N - 1);
-            scalar w[3];
-            interpolation.segmentWeights(kW, N, w);
-            for (label o = -1; o <= 1; ++o)
-            {
-                if (w[o + 1] > 0) acc[k] += w[o + 1]*aS[kW + o];
-            }
-        }
+        interpolation.addStressForce(N, aS, theta, forcing);
     }
 
     // The stress force interpolated within the segments (section 5.2)
-    forcing.interpolated = false;
     if (interpolation.interpolates(stress))
     {
         interpolation.interpolate
@@ -681,9 +672,14 @@ void Foam::mppic1D::gridSystem::solve
     {
         scalarField tau0(1), G0(1);
         stressModel.correct(scalarField(1, Zero), tau0, G0);
+        interpolation.faceShares
+        (
+            N, sums.volume, sums.volumeB, sums.volumeLo, sums.volumeHi,
+            sums.volumeBLo, sums.volumeBHi, theta, shareV_, shareB_
+        );
         interpolation.inverseThetaStar
         (
-            column_, sums.volume, sums.thetaTilde, gas.rhoGPadded(),
+            column_, shareV_, sums.thetaTilde, gas.rhoGPadded(),
             G0[0], cloud.rhoS(), cloud.gx(), invThetaStar_
         );
     }

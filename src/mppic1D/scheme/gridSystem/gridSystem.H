@@ -145,6 +145,11 @@ class gridSystem
             //- 1/theta* per face
             scalarField invThetaStar_;
 
+            //- Per segment, the volume and the drag-weighted volume of its
+            //  parcels that feel each of its three faces
+            //  (stressInterpolation::faceShares)
+            List<FixedList<scalar, 3>> shareV_, shareB_;
+
             //- Face fluxes linear in the cells k-2 .. k+1 of face k:
             //  M = m0 + sum_c mW_c & X_{k+c}, Q = q0 + sum_c qW_c & X_{k+c}
             //  (the gas part of m0_, q0_ and the stress of three faces)

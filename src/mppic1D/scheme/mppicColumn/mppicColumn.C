@@ -254,6 +254,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
                     "cloudName", "rho", "restitution", "sortInterval",
                     "stressIterations", "packingTolerance",
                     "fusedParcelPass", "stressInterpolation", "filteredCoeffs",
+                    "conservativeCoeffs",
                     "dragVoidFraction",
                     "species",
                     "drag", "solidsStress", "damping", "injection"
@@ -303,6 +304,13 @@ void Foam::mppic1D::mppicColumn::evolve()
     cloud_.prepareStep(dt);
     gas_.stateAtN(cloud_.theta());
     cloud_.formSums(gas_, dt, sums_);
+    if (stressInterpolation_.perParcel(cloud_.stress().active()))
+    {
+        cloud_.formWeightSums
+        (
+            gas_, dt, stressInterpolation_.narrowWeight(), sums_
+        );
+    }
     timers_.end(stageTimers::sums);
 
     // The grid system [14], [36], [39], [42]; the gas to n+1

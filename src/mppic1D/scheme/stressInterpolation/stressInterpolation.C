@@ -30,6 +30,7 @@ Foam::mppic1D::stressInterpolation::methodNames
     { method::sparse, "sparse" },
     { method::linear, "linear" },
     { method::filtered, "filtered" },
+    { method::conservative, "conservative" },
 });
 
 
@@ -61,7 +62,9 @@ Foam::mppic1D::stressInterpolation::stressInterpolation
     dictPath_(cloudDict.name()),
     method_(read(cloudDict)),
     filterResponse_(1),
-    selfForceCap_(0)
+    selfForceCap_(0),
+    narrowWeight_(1),
+    diluteRange_{1, 1}
 {
     if (method_ == method::filtered)
     {
@@ -71,6 +74,33 @@ Foam::mppic1D::stressInterpolation::stressInterpolation
             getInRangeOrDefault(coeffs, "filterResponse", 0.1, 0, 1);
         selfForceCap_ =
             getInRangeOrDefault(coeffs, "selfForceCap", 0.9, 0, 1000);
+    }
+    if (method_ == method::conservative)
+    {
+        const dictionary coeffs
+        (
+            cloudDict.subOrEmptyDict("conservativeCoeffs")
+        );
+        checkKeywords
+        (
+            coeffs,
+            {"narrowWeight", "diluteBelow", "denseAbove", "filterResponse"}
+        );
+        filterResponse_ =
+            getInRangeOrDefault(coeffs, "filterResponse", 0.1, 0, 1);
+        narrowWeight_ =
+            getInRangeOrDefault(coeffs, "narrowWeight", 0.5, 0, 1);
+        diluteRange_[0] =
+            getInRangeOrDefault(coeffs, "diluteBelow", 0.02, 0, 1);
+        diluteRange_[1] =
+            getInRangeOrDefault(coeffs, "denseAbove", 0.05, 0, 1);
+        if (!(diluteRange_[1] > diluteRange_[0]))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "denseAbove " << diluteRange_[1] << " in "
+                << coeffs.name() << " must be above diluteBelow "
+                << diluteRange_[0] << nl << exit(FatalIOError);
+        }
     }
 }
 
@@ -158,10 +188,141 @@ void Foam::mppic1D::stressInterpolation::segmentWeights
 }
 
 
+void Foam::mppic1D::stressInterpolation::faceShares
+(
+    const label N,
+    const scalarField& volume,
+    const scalarField& volumeB,
+    const scalarField& volumeLo,
+    const scalarField& volumeHi,
+    const scalarField& volumeBLo,
+    const scalarField& volumeBHi,
+    const scalarField& theta,
+    List<FixedList<scalar, 3>>& shareV,
+    List<FixedList<scalar, 3>>& shareB
+) const
+{
+    // filtered: the segment's weights times its sums; conservative: those
+    // blended with the sums of each parcel's own weights (parcelWeights)
+    // by the dilute share s_k. A share beyond face 1 or N-1 goes to that
+    // face
+    shareV.setSize(N + 1);
+    shareB.setSize(N + 1);
+    for (label k = 0; k <= N; ++k)
+    {
+        shareV[k] = Zero;
+        shareB[k] = Zero;
+    }
+    const bool perParcelWeights = method_ == method::conservative;
+    for (label k = 1; k < N; ++k)
+    {
+        scalar sV[3], sB[3];
+        const scalar g = filterResponse_;
+        const scalar w3[3] = {0.25*(1 - g), 0.5*(1 + g), 0.25*(1 - g)};
+        for (label o = 0; o < 3; ++o)
+        {
+            sV[o] = w3[o]*volume[k];
+            sB[o] = w3[o]*volumeB[k];
+        }
+        if (perParcelWeights)
+        {
+            // The dilute share s_k of the position-dependent weights
+            const scalar sk = diluteShare(max(theta[k - 1], theta[k]));
+            const scalar vLo = volumeLo[k], vHi = volumeHi[k];
+            const scalar bLo = volumeBLo[k], bHi = volumeBHi[k];
+            const scalar pV[3] = {vLo, volume[k] - vLo - vHi, vHi};
+            const scalar pB[3] = {bLo, volumeB[k] - bLo - bHi, bHi};
+            for (label o = 0; o < 3; ++o)
+            {
+                sV[o] = sk*pV[o] + (1 - sk)*sV[o];
+                sB[o] = sk*pB[o] + (1 - sk)*sB[o];
+            }
+        }
+        for (label o = -1; o <= 1; ++o)
+        {
+            const label j = min(max(k + o, label(1)), N - 1);
+            shareV[k][j - k + 1] += sV[o + 1];
+            shareB[k][j - k + 1] += sB[o + 1];
+        }
+    }
+}
+
+
+void Foam::mppic1D::stressInterpolation::addStressForce
+(
+    const label N,
+    const scalarField& aS,
+    const scalarField& theta,
+    parcelForcing& forcing
+) const
+{
+    // filtered: segment k's weights, the end half segments 0 and N as
+    // segments 1 and N-1
+    scalarField& acc = forcing.acc;
+    scalarField filt(N + 1, Zero);
+    for (label k = 1; k < N; ++k)
+    {
+        scalar w[3];
+        segmentWeights(k, N, w);
+        for (label o = -1; o <= 1; ++o)
+        {
+            if (w[o + 1] > 0) filt[k] += w[o + 1]*aS[k + o];
+        }
+    }
+    if (method_ != method::conservative)
+    {
+        for (label k = 0; k <= N; ++k)
+        {
+            acc[k] += filt[min(max(k, label(1)), N - 1)];
+        }
+        return;
+    }
+
+    // conservative (section 5.2.2): a parcel at weight w of segment k feels
+    // s_k (lo(w) a_{k-1} + (1 - lo - hi) a_k + hi(w) a_{k+1}) + (1 - s_k)
+    // filt_k, piecewise linear in w with its kink at w = 1/2: acc_k holds
+    // the value at w = 1/2, and (1/2 - w) accLo_k, (w - 1/2) accHi_k the
+    // change either side. The faces beyond 1 and N-1 are those faces (the
+    // shares folded onto them)
+    const scalar beta = narrowWeight_;
+    scalarField& accLo = forcing.accLo;
+    scalarField& accHi = forcing.accHi;
+    accLo.setSize(N + 1);
+    accHi.setSize(N + 1);
+    accLo = 0;
+    accHi = 0;
+    auto a = [&](const label j)
+    {
+        return aS[min(max(j, label(1)), N - 1)];
+    };
+    scalar lo0, hi0;
+    parcelWeights(beta, 0.5, lo0, hi0);
+    const scalar wide = 0.5*(1 - beta);
+    scalarField mid(N + 1, Zero);
+    for (label k = 1; k < N; ++k)
+    {
+        const scalar aL = a(k - 1), aK = a(k), aH = a(k + 1);
+        const scalar sk = diluteShare(max(theta[k - 1], theta[k]));
+        mid[k] = sk*(lo0*aL + (1 - lo0 - hi0)*aK + hi0*aH) + (1 - sk)*filt[k];
+        // d/dw of the weights: below 1/2 lo' = -(beta + wide), hi' = wide;
+        // above lo' = -wide, hi' = beta + wide (wide = (1 - beta)/2)
+        accLo[k] = sk*((beta + wide)*(aL - aK) - wide*(aH - aK));
+        accHi[k] = sk*((beta + wide)*(aH - aK) - wide*(aL - aK));
+        acc[k] += mid[k];
+    }
+    // The end half segments: their parcels deposit into the end cell
+    // alone, wherever they are; they take segment 1's force at w = 0 and
+    // segment N-1's at w = 1 (continuous at the end cells' centres)
+    acc[0] += mid[1] + 0.5*accLo[1];
+    acc[N] += mid[N - 1] + 0.5*accHi[N - 1];
+    forcing.interpolated = true;
+}
+
+
 void Foam::mppic1D::stressInterpolation::inverseThetaStar
 (
     const columnMesh& column,
-    const scalarField& segmentVolume,
+    const List<FixedList<scalar, 3>>& shareV,
     const scalarField& thetaTilde,
     const scalarField& rhoGPadded,
     const scalar G0,
@@ -190,11 +351,12 @@ void Foam::mppic1D::stressInterpolation::inverseThetaStar
     scalarField deposit(N + 1, Zero);
     for (label k = 1; k < N; ++k)
     {
-        scalar w[3];
-        segmentWeights(k, N, w);
         for (label o = -1; o <= 1; ++o)
         {
-            if (w[o + 1] > 0) deposit[k + o] += w[o + 1]*segmentVolume[k];
+            if (k + o >= 1 && k + o <= N - 1)
+            {
+                deposit[k + o] += shareV[k][o + 1];
+            }
         }
     }
 
@@ -209,8 +371,11 @@ void Foam::mppic1D::stressInterpolation::inverseThetaStar
         const scalar thetaHat = 0.5*(thetaTilde[j - 1] + thetaTilde[j]);
         const scalar rhoGf = 0.5*(rhoGPadded[j] + rhoGPadded[j + 1]);
         const scalar weight = max(scalar(0), mag(gx)*(1 - rhoGf/rhoS));
+        // conservative: theta_W alone (its force is continuous, so a lone
+        // parcel needs no self-force to rest; section 5.2.2)
         const scalar lam =
-            G0 > 0 ? min(scalar(1), capPerG*weight*rhoS*h[j]) : 1;
+            method_ == method::conservative ? 0
+          : G0 > 0 ? min(scalar(1), capPerG*weight*rhoS*h[j]) : 1;
         inv[j] =
             (thetaHat > 0 ? lam/max(thetaHat, 1e-300) : 0)
           + (thetaW > 0 ? (1 - lam)/max(thetaW, 1e-300) : 0);

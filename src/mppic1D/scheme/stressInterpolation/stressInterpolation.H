@@ -29,7 +29,13 @@ Description
         (g: filterResponse, the weights' response to the odd-even mode),
         each over a face volume fraction theta* between the parcels'
         deposit W on that face and the grid mean theta^ of its two cells,
-        inside the implicit grid solve (block pentadiagonal; section 5.2.1).
+        inside the implicit grid solve (block pentadiagonal; section 5.2.1);
+      - conservative: the filtered weights over the parcels' deposit W on
+        each face alone (theta* = theta_W: the stress force conserves the
+        particles' momentum, and a lone parcel feels none of its own
+        deposit); where the segment's cells are dilute the weights follow
+        each parcel's position, so that the force is continuous along the
+        column and a lone parcel has a place of rest (section 5.2.2).
 
     filtered reads filteredCoeffs (all optional):
     \table
@@ -37,6 +43,20 @@ Description
         filterResponse | g in [0, 1]; 1 is the paper's face force | 0.1
         selfForceCap   | c in [0, 1000]: the force of a lone parcel's own deposit
                          at most c times its weight less buoyancy   | 0.9
+    \endtable
+
+    conservative reads conservativeCoeffs (all optional):
+    \table
+        Property       | Description                          | Default
+        filterResponse | g of the weights in dense segments    | 0.1
+        narrowWeight   | beta in [0, 1]: the position-dependent weights are
+                         beta times the narrow hat (linear between the
+                         neighbouring faces) plus 1 - beta times the wide
+                         hat (over three faces)                 | 0.5
+        diluteBelow    | theta^n of a segment's denser cell up to which its
+                         weights are position-dependent alone   | 0.02
+        denseAbove     | theta^n from which they are the filtered ones alone
+                         (linear between)                       | 0.05
     \endtable
 
     With face, an empty segment between occupied ones leaves its two cells
@@ -55,6 +75,7 @@ SourceFiles
 #include "parcelForcing.H"
 #include "dictionary.H"
 #include "Enum.H"
+#include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -71,7 +92,7 @@ class stressInterpolation
 {
 public:
 
-    enum class method { face, sparse, linear, filtered };
+    enum class method { face, sparse, linear, filtered, conservative };
     static const Enum<method> methodNames;
 
 
@@ -87,6 +108,14 @@ private:
         //- filtered: g of the face weights and the self-force cap c
         scalar filterResponse_;
         scalar selfForceCap_;
+
+        //- conservative: the narrow hat's share beta of the
+        //  position-dependent weights
+        scalar narrowWeight_;
+
+        //- conservative: theta^n range over which the position-dependent
+        //  weights give way to the filtered ones (diluteBelow, denseAbove)
+        scalar diluteRange_[2];
 
 
     // Private Member Functions
@@ -117,11 +146,90 @@ public:
         }
 
         //- True when the stress force is filtered over three faces inside
-        //  the grid solve (a stress model, and filtered)
+        //  the grid solve (a stress model, and filtered or conservative)
         bool filters(const bool stressActive) const
         {
-            return stressActive && method_ == method::filtered;
+            return
+                stressActive
+             && (
+                    method_ == method::filtered
+                 || method_ == method::conservative
+                );
         }
+
+        //- True when the parcels' weights on the three faces may follow
+        //  their positions (a stress model, and conservative): the parcel
+        //  sums then include parcelSums' volumeLo .. volumeBHi
+        bool perParcel(const bool stressActive) const
+        {
+            return stressActive && method_ == method::conservative;
+        }
+
+        //- conservative: the position-dependent weights on the lower and
+        //  the upper neighbouring face of a parcel at hat weight w in its
+        //  segment (the own face takes 1 - lo - hi): beta (1/2 - w)+ + (1 - beta)(1 - w)/2 and
+        //  beta (w - 1/2)+ + (1 - beta) w/2 (section 5.2.2)
+        static inline void parcelWeights
+        (
+            const scalar beta,
+            const scalar w,
+            scalar& lo,
+            scalar& hi
+        )
+        {
+            const scalar wide = 0.5*(1 - beta);
+            lo = beta*(w < 0.5 ? 0.5 - w : 0) + wide*(1 - w);
+            hi = beta*(w > 0.5 ? w - 0.5 : 0) + wide*w;
+        }
+
+        //- conservative: beta of parcelWeights
+        scalar narrowWeight() const { return narrowWeight_; }
+
+        //- conservative: the share s_k of the position-dependent weights in
+        //  segment k, from the larger theta^n of its two cells: 1 up to
+        //  diluteBelow, 0 from denseAbove, linear between (the filtered
+        //  weights take 1 - s_k)
+        scalar diluteShare(const scalar thetaMax) const
+        {
+            if (thetaMax <= diluteRange_[0]) return 1;
+            if (thetaMax >= diluteRange_[1]) return 0;
+            return
+                (diluteRange_[1] - thetaMax)
+               /(diluteRange_[1] - diluteRange_[0]);
+        }
+
+        //- Per segment k (1 .. N-1, 0 and N left 0) and face k+o
+        //  (o = -1, 0, 1 at index o + 1): the particle volume of the
+        //  segment that feels face k+o's stress acceleration (shareV) and
+        //  its drag-weighted part sum vol b (shareB), folded onto face 1
+        //  and N-1 where they would reach beyond; theta^n per cell gives the
+        //  conservative coupling's diluteShare
+        void faceShares
+        (
+            const label N,
+            const scalarField& volume,
+            const scalarField& volumeB,
+            const scalarField& volumeLo,
+            const scalarField& volumeHi,
+            const scalarField& volumeBLo,
+            const scalarField& volumeBHi,
+            const scalarField& theta,
+            List<FixedList<scalar, 3>>& shareV,
+            List<FixedList<scalar, 3>>& shareB
+        ) const;
+
+        //- Add the stress accelerations aS of the faces (1 .. N-1) to the
+        //  forcing of every segment (the end half segments 0 and N as
+        //  segments 1 and N-1 at their end cell's centre): filtered per
+        //  segment, conservative also through accLo and accHi, given theta^n
+        //  per cell (diluteShare)
+        void addStressForce
+        (
+            const label N,
+            const scalarField& aS,
+            const scalarField& theta,
+            parcelForcing& forcing
+        ) const;
 
         //- The weights of segment k (1 .. N-1) on faces k-1, k, k+1:
         //  ((1-g)/4, (1+g)/2, (1-g)/4), those beyond face 1 or N-1 folded
@@ -129,13 +237,15 @@ public:
         void segmentWeights(const label k, const label N, scalar w[3]) const;
 
         //- filtered: 1/theta* per face (0 at the walls and where both
-        //  theta_W and theta^ are 0), from the segment volumes V_k at x~
-        //  [27b], theta at x~ [40], the gas density per cell (padded with
-        //  a ghost at each end) and the stress slope G0 of the dilute limit
+        //  theta_W and theta^ are 0), from the segments' face shares of
+        //  their volume at x~ (faceShares), theta at x~ [40], the gas
+        //  density per cell (padded with a ghost at each end) and the
+        //  stress slope G0 of the dilute limit; conservative: 1/theta_W
+        //  alone
         void inverseThetaStar
         (
             const columnMesh& column,
-            const scalarField& segmentVolume,
+            const List<FixedList<scalar, 3>>& shareV,
             const scalarField& thetaTilde,
             const scalarField& rhoGPadded,
             const scalar G0,
