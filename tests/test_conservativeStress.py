@@ -9,7 +9,10 @@ grid solve. Each check below is one of issue 16's:
 - problem 8 at 60 s on 50 cells: every parcel below 1e-4 m/s, none
   allowed to stray, the wall-cell theta within 0.5% and the theta = 0.35
   level within 1 mm of the hat-sampled static profile, no growth over the
-  last 10 s;
+  last 10 s, and from 20 s on (the bed formed) neither the largest parcel
+  speed of a second nor the kinetic energy at a write ever rises
+  (stability.decays_from; the face force's energy rises again at 27, 29,
+  35 and 36 s);
 - P_s 50 and P_s 500 on 50 cells, 60 s: every parcel below 1e-4 m/s (the
   lone parcels at the top of the P_s 500 tail included) and the wall theta
   within 0.5% of the static profile's;
@@ -91,7 +94,8 @@ def fine_grid():
 def beds():
     spec = stability.base_spec(
         name="problem8", cloud=COUPLING,
-        checks=[level_within_mm, stability.max_speed, stability.no_growth])
+        checks=[level_within_mm, stability.max_speed, stability.no_growth,
+                stability.decays_from(20.0)])
     analytic(run(spec), "problem8")
     for ps in (50, 500):
         spec = stability.base_spec(

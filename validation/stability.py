@@ -669,6 +669,39 @@ def no_growth(case, spec, span=10.0):
                      "-> %.3g J (last %g s, halves)" % (v1, v2, k1, k2, span)}]
 
 
+def decays_from(t0):
+    """Check: from t0 on (problem 8's bed has formed by 20 s: its theta =
+    0.35 level is within 5 mm of the final one, table.md), the largest
+    parcel speed of each second (from the log, every step) never exceeds
+    that of the second before, and the particles' kinetic energy at the
+    written times never rises: the settling bed's energy decays without
+    growing again (issue 16)."""
+    def decays(case, spec):
+        t, v = speed_history(case, spec)
+        tend = int(round(t[-1]))
+        w = [v[(t > a) & (t <= a + 1)].max() for a in range(int(t0), tend)]
+        rises = [(int(t0) + i + 1, w[i], w[i + 1]) for i in range(len(w) - 1)
+                 if w[i + 1] > w[i]]
+        ts = [float(x) for x in foamio.times(case) if float(x) >= t0 - 1e-9]
+        ke = []
+        for x in ts:
+            p = foamio.parcels(case, x)
+            u = p["U"][:, 1]
+            ke.append(0.5*np.sum(spec["rho"]*np.pi/6*p["d"]**3
+                                 *p["nParticle"]*u*u))
+        kr = [ts[i + 1] for i in range(len(ke) - 1) if ke[i + 1] > ke[i]]
+        text = ("decay from %g s: per-second max speed %.3g -> %.3g m/s, "
+                "%d rise(s)%s; kinetic energy at %d writes %.3g -> %.3g J, "
+                "%d rise(s)%s" % (
+                    t0, w[0], w[-1], len(rises),
+                    (" (first at %d s: %.3g -> %.3g)" % rises[0]) if rises
+                    else "", len(ke), ke[0], ke[-1], len(kr),
+                    (" (first at %g s)" % kr[0]) if kr else ""))
+        return [{"label": "decay", "ours": w[-1], "ref": w[0], "tol": 0,
+                 "ok": not rises and not kr, "text": text}]
+    return decays
+
+
 def slug_velocity(case, spec, tol=5e-3):
     """Problem 7: the theta-weighted centroid falls at the drift-flux slug
     velocity 0.09966 m/s between 2 and 4 s; 0.5% (the issue's tolerance,
