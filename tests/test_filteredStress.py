@@ -27,137 +27,50 @@
   the serial run to 1e-12 in theta.
 Bad input of filteredCoeffs is in tests/test_badInput.py.
 """
-import filecmp
 import os
 import shutil
 
-import numpy as np
-
 import testlib
-from testlib import check
-import foamio
 import stability
+from couplinglib import Coupling, level_within_mm, fine1600
 
 ROOT = os.path.join(testlib.SCRATCH, "filteredStress")
 FILTERED = {"stressInterpolation": "filtered"}
-
-
-def run(spec):
-    res = stability.run_one(spec, root=ROOT)
-    ok = res["rc"] == 0 and res["outcome"] == "holds"
-    check("filtered.%s.runs" % spec["name"], ok, res["outcome"])
-    return res
-
-
-def analytic(res, prefix):
-    for a in res["analytic"]:
-        check("filtered.%s.%s" % (prefix, a["label"]), a["ok"], a["text"])
-
-
-def level_within_mm(case, spec):
-    """The theta = 0.35 level within 1 mm of the hat-sampled profile's."""
-    out = stability.static_bed(case, spec)
-    for o in out:
-        if o["label"] == "level0.35" and o["ours"] is not None:
-            o["ok"] = bool(abs(o["ours"] - o["ref"]) <= 1e-3)
-            o["text"] = "level0.35 %.5g vs %.5g m (tol 1 mm)" % (
-                o["ours"], o["ref"])
-    return out
-
-
-def fine_grid():
-    n = 16000
-    spec = stability.base_spec(
-        name="fine1600", cells=1600, endTime=1, writeInterval=0.25,
-        cloud=FILTERED,
-        injection=[{"species": "particles", "nParcels": n, "start": 0.5,
-                    "end": 1.0, "nParticle": 47746.0*500/n}],
-        checks=[lambda c, s: stability.smooth_slug(c, s, tol=0.02)])
-    analytic(run(spec), "fine1600")
+C = Coupling("filtered", ROOT, FILTERED)
 
 
 def beds():
     spec = stability.base_spec(
         name="problem8", cloud=FILTERED,
         checks=[level_within_mm, stability.max_speed, stability.no_growth])
-    analytic(run(spec), "problem8")
+    C.analytic(C.run(spec), "problem8")
     for ps, cap_rest in ((50, True), (500, False)):
         spec = stability.base_spec(
             name="Ps%d" % ps, cloud=FILTERED,
             stress={"type": "HarrisCrighton", "Ps": ps, "alphaPacked": 0.7},
             checks=[lambda c, s: stability.static_bed(c, s)[:1]]
             + ([stability.max_speed] if cap_rest else []))
-        res = run(spec)
-        analytic(res, "Ps%d" % ps)
+        res = C.run(spec)
+        C.analytic(res, "Ps%d" % ps)
         if not cap_rest:
             r = stability.max_speed(res["case"], spec)[0]
             print("INFO: Ps%d %s (not asserted: doc/scheme.md 5.2.1)"
                   % (ps, r["text"]))
 
 
-def two_seconds(name, cloud, **kw):
-    spec = stability.base_spec(name=name, cloud=cloud, endTime=2,
-                               writeInterval=1, **kw)
-    case = stability.make_case(spec, root=ROOT)
-    rc, _, log = stability.run_solver(case)
-    check("filtered.%s.runs" % name, rc == 0, "(exit %d)" % rc)
-    return case, spec
-
-
 def face_limit():
-    face, _ = two_seconds("face2s", {"stressInterpolation": "face"})
-    lim, _ = two_seconds("limit2s", {"stressInterpolation": "filtered",
-                                     "filteredCoeffs": {"filterResponse": 1,
-                                                        "selfForceCap": 0}})
-    for t in (1, 2):
-        a = foamio.profile(face, t)[1]
-        b = foamio.profile(lim, t)[1]
-        d = float(np.max(np.abs(a - b)))
-        check("filtered.faceLimit.theta(%gs)" % t, d <= 1e-12,
-              "max |dtheta| %.3g (tol 1e-12)" % d)
-
-
-def restart():
-    ref, spec = two_seconds("restartRef", FILTERED)
-    case = os.path.join(ROOT, "restart")
-    shutil.rmtree(case, ignore_errors=True)
-    shutil.copytree(ref, case, ignore=shutil.ignore_patterns("2", "log.*"))
-    rc, _, _ = stability.run_solver(case)
-    check("filtered.restart.runs", rc == 0, "(exit %d)" % rc)
-    for rel in ("alpha.particles", "lagrangian/particles/positions",
-                "lagrangian/particles/U"):
-        a, b = os.path.join(ref, "2", rel), os.path.join(case, "2", rel)
-        same = os.path.exists(b) and filecmp.cmp(a, b, shallow=False)
-        check("filtered.restart.%s" % rel.split("/")[-1], same,
-              "byte-identical at 2 s after a restart at 1 s")
-
-
-def parallel():
-    import test_parallel
-    with open(os.path.join(testlib.ROOT, "tutorials", "granularSedimentation",
-                           "constant", "cloudProperties")) as f:
-        text = f.read()
-    cloud = text[text.index("}") + 1:] + "\nstressInterpolation filtered;\n"
-    serial = test_parallel.prepare("filteredSerial", 2, cloud=cloud, cut=0.75)
-    par = test_parallel.prepare("filteredParallel", 2, cloud=cloud, cut=0.75)
-    for case in (serial, par):
-        testlib.set_entries(os.path.join(case, "system", "controlDict"),
-                            {"writeInterval": 1})
-    test_parallel.run_serial(serial)
-    test_parallel.run_parallel(par)
-    a = foamio.profile(serial, 2)[1]
-    b = foamio.profile(par, 2)[1]
-    d = float(np.max(np.abs(a - b)))
-    check("filtered.parallel.theta(2s)", d <= 1e-12,
-          "max |dtheta| %.3g against serial, the slug split at 0.75 m "
-          "(tol 1e-12)" % d)
+    face, _ = C.two_seconds("face2s", {"stressInterpolation": "face"})
+    lim, _ = C.two_seconds("limit2s", {"stressInterpolation": "filtered",
+                                       "filteredCoeffs": {"filterResponse": 1,
+                                                          "selfForceCap": 0}})
+    C.same_theta("faceLimit", face, lim)
 
 
 if __name__ == "__main__":
     shutil.rmtree(ROOT, ignore_errors=True)
-    fine_grid()
+    fine1600(C)
     beds()
     face_limit()
-    restart()
-    parallel()
+    C.restart()
+    C.parallel("stressInterpolation filtered;\n")
     testlib.finish()

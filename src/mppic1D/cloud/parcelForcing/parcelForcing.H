@@ -58,6 +58,15 @@ struct parcelForcing
 
     //- Whether accLo and accHi apply
     bool interpolated = false;
+
+    //- accLo and accHi of n segments, zero
+    void zeroInterpolation(const label n)
+    {
+        accLo.setSize(n);
+        accHi.setSize(n);
+        accLo = 0;
+        accHi = 0;
+    }
 };
 
 

@@ -672,11 +672,7 @@ void Foam::mppic1D::gridSystem::solve
     {
         scalarField tau0(1), G0(1);
         stressModel.correct(scalarField(1, Zero), tau0, G0);
-        interpolation.faceShares
-        (
-            N, sums.volume, sums.volumeB, sums.volumeLo, sums.volumeHi,
-            sums.volumeBLo, sums.volumeBHi, theta, shareV_, shareB_
-        );
+        interpolation.faceShares(N, sums, theta, shareV_, shareB_);
         interpolation.inverseThetaStar
         (
             column_, shareV_, sums.thetaTilde, gas.rhoGPadded(),

@@ -147,12 +147,9 @@ void Foam::mppic1D::stressInterpolation::interpolate
     accT[0] = accT[1];
     accT[N] = accT[N - 1];
 
+    forcing.zeroInterpolation(N + 1);
     scalarField& accLo = forcing.accLo;
     scalarField& accHi = forcing.accHi;
-    accLo.setSize(N + 1);
-    accHi.setSize(N + 1);
-    accLo = 0;
-    accHi = 0;
     const bool linear = method_ == method::linear;
     for (label k = 1; k < N; ++k)
     {
@@ -191,12 +188,7 @@ void Foam::mppic1D::stressInterpolation::segmentWeights
 void Foam::mppic1D::stressInterpolation::faceShares
 (
     const label N,
-    const scalarField& volume,
-    const scalarField& volumeB,
-    const scalarField& volumeLo,
-    const scalarField& volumeHi,
-    const scalarField& volumeBLo,
-    const scalarField& volumeBHi,
+    const parcelSums& sums,
     const scalarField& theta,
     List<FixedList<scalar, 3>>& shareV,
     List<FixedList<scalar, 3>>& shareB
@@ -214,6 +206,8 @@ void Foam::mppic1D::stressInterpolation::faceShares
         shareB[k] = Zero;
     }
     const bool perParcelWeights = method_ == method::conservative;
+    const scalarField& volume = sums.volume;
+    const scalarField& volumeB = sums.volumeB;
     for (label k = 1; k < N; ++k)
     {
         scalar sV[3], sB[3];
@@ -228,8 +222,8 @@ void Foam::mppic1D::stressInterpolation::faceShares
         {
             // The dilute share s_k of the position-dependent weights
             const scalar sk = diluteShare(max(theta[k - 1], theta[k]));
-            const scalar vLo = volumeLo[k], vHi = volumeHi[k];
-            const scalar bLo = volumeBLo[k], bHi = volumeBHi[k];
+            const scalar vLo = sums.volumeLo[k], vHi = sums.volumeHi[k];
+            const scalar bLo = sums.volumeBLo[k], bHi = sums.volumeBHi[k];
             const scalar pV[3] = {vLo, volume[k] - vLo - vHi, vHi};
             const scalar pB[3] = {bLo, volumeB[k] - bLo - bHi, bHi};
             for (label o = 0; o < 3; ++o)
@@ -285,12 +279,9 @@ void Foam::mppic1D::stressInterpolation::addStressForce
     // change either side. The faces beyond 1 and N-1 are those faces (the
     // shares folded onto them)
     const scalar beta = narrowWeight_;
+    forcing.zeroInterpolation(N + 1);
     scalarField& accLo = forcing.accLo;
     scalarField& accHi = forcing.accHi;
-    accLo.setSize(N + 1);
-    accHi.setSize(N + 1);
-    accLo = 0;
-    accHi = 0;
     auto a = [&](const label j)
     {
         return aS[min(max(j, label(1)), N - 1)];

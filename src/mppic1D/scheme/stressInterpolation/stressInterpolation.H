@@ -73,6 +73,7 @@ SourceFiles
 
 #include "columnMesh.H"
 #include "parcelForcing.H"
+#include "parcelSums.H"
 #include "dictionary.H"
 #include "Enum.H"
 #include "FixedList.H"
@@ -199,20 +200,16 @@ public:
         }
 
         //- Per segment k (1 .. N-1, 0 and N left 0) and face k+o
-        //  (o = -1, 0, 1 at index o + 1): the particle volume of the
-        //  segment that feels face k+o's stress acceleration (shareV) and
-        //  its drag-weighted part sum vol b (shareB), folded onto face 1
+        //  (o = -1, 0, 1 at index o + 1), from the parcel sums: the
+        //  particle volume of the segment that feels face k+o's stress
+        //  acceleration (shareV) and its drag-weighted part sum vol b
+        //  (shareB), folded onto face 1
         //  and N-1 where they would reach beyond; theta^n per cell gives the
         //  conservative coupling's diluteShare
         void faceShares
         (
             const label N,
-            const scalarField& volume,
-            const scalarField& volumeB,
-            const scalarField& volumeLo,
-            const scalarField& volumeHi,
-            const scalarField& volumeBLo,
-            const scalarField& volumeBHi,
+            const parcelSums& sums,
             const scalarField& theta,
             List<FixedList<scalar, 3>>& shareV,
             List<FixedList<scalar, 3>>& shareB
