@@ -55,7 +55,10 @@ separated and at rest), beside the undamped rows of the same cases (group
 "filtered coupling" repeats them with stressInterpolation filtered
 (doc/scheme.md 5.2.1), which also has rows among the coefficients (P_s 50
 and 500, problem 8 to 60 s), the sampling (1600 cells) and the open ends
-(0.9 U_mf, 2 v_t against a reflecting outlet).
+(0.9 U_mf, 2 v_t against a reflecting outlet). The group "conservative
+coupling" and the rows "*_conservative" do the same for
+stressInterpolation conservative with dragVoidFraction interpolated
+(doc/scheme.md 5.2.2).
 
 Writes validation/results/stability.md and stability.json and prints the
 table.  Run:

@@ -42,7 +42,8 @@ Foam::mppic1D::gridSystem::gridSystem
         getLabelInRangeOrDefault(cloudDict, "stressIterations", 0, 0, 100)
     ),
     residual_(0),
-    filtered_(false)
+    filtered_(false),
+    perParcel_(false)
 {
     const label N = column.nCells();
     for (scalarField* f : {&tau_, &G_, &p0_, &tau0_, &convection_, &dtDx_,
@@ -323,9 +324,14 @@ void Foam::mppic1D::gridSystem::assembleFiltered
 
     for (label k = 1; k < N; ++k)
     {
-        const FixedList<scalar, 3>& sV = shareV_[k];
-        const FixedList<scalar, 3>& sB = shareB_[k];
+        // filtered: the segment's weights w_o on theta_f and C;
+        // conservative: the shares of its volume and drag-weighted volume
+        // that feel each face (stressInterpolation::faceShares)
+        scalar w[3];
+        interpolation.segmentWeights(k, N, w);
+        const bool shares = perParcel_;
         const scalar Ac = coeffA_[k];
+        const scalar C = coeffC_[k];
         const scalar wM = dt/(1 + dt*Ac);
 
         // Slots c = 0 .. 3 are the cells k-2 .. k+1
@@ -334,20 +340,25 @@ void Foam::mppic1D::gridSystem::assembleFiltered
         for (label o = -1; o <= 1; ++o)
         {
             const label f = k + o;
-            if (!(sV[o + 1] > 0)) continue;
+            const scalar sV = shares ? shareV_[k][o + 1] : 0;
+            const scalar sB = shares ? shareB_[k][o + 1] : 0;
+            if (!((shares ? sV : w[o + 1]) > 0)) continue;
             const scalar dtau = (t0[f] - t0[f - 1])/h[f];
             const scalar GHi = G[f]/h[f], GLo = G[f - 1]/h[f];
             const label cHi = f - k + 2, cLo = cHi - 1;
 
             // [36]: the drag-coupled part of the parcels' stress force
             const scalar mc =
-                gasActive ? wM*(sV[o + 1] - sB[o + 1])*rAh_[k]*inv[f] : 0;
+                !gasActive ? 0
+              : shares ? wM*(sV - sB)*rAh_[k]*inv[f]
+              : wM*w[o + 1]*(thetaF_[k] - C)*inv[f];
             m0S -= mc*dtau;
             mS[cHi].y() -= mc*GHi;
             mS[cLo].y() += mc*GLo;
 
             // [42]: the part of it the parcels keep
-            const scalar qc = rdtS*sB[o + 1]*rAh_[k]*inv[f];
+            const scalar qc =
+                shares ? rdtS*sB*rAh_[k]*inv[f] : rdtS*w[o + 1]*C*inv[f];
             q0S -= qc*dtau;
             qS[cHi].y() -= qc*GHi;
             qS[cLo].y() += qc*GLo;
@@ -672,10 +683,14 @@ void Foam::mppic1D::gridSystem::solve
     {
         scalarField tau0(1), G0(1);
         stressModel.correct(scalarField(1, Zero), tau0, G0);
-        interpolation.faceShares(N, sums, theta, shareV_, shareB_);
+        perParcel_ = interpolation.perParcel(stress);
+        if (perParcel_)
+        {
+            interpolation.faceShares(N, sums, theta, shareV_, shareB_);
+        }
         interpolation.inverseThetaStar
         (
-            column_, shareV_, sums.thetaTilde, gas.rhoGPadded(),
+            column_, sums.volume, shareV_, sums.thetaTilde, gas.rhoGPadded(),
             G0[0], cloud.rhoS(), cloud.gx(), invThetaStar_
         );
     }

@@ -145,9 +145,11 @@ class gridSystem
             //- 1/theta* per face
             scalarField invThetaStar_;
 
-            //- Per segment, the volume and the drag-weighted volume of its
-            //  parcels that feel each of its three faces
+            //- Whether the weights follow the parcels (conservative), and
+            //  then, per segment, the volume and the drag-weighted volume
+            //  of its parcels that feel each of its three faces
             //  (stressInterpolation::faceShares)
+            bool perParcel_;
             List<FixedList<scalar, 3>> shareV_, shareB_;
 
             //- Face fluxes linear in the cells k-2 .. k+1 of face k:

@@ -253,6 +253,21 @@ void Foam::mppic1D::stressInterpolation::addStressForce
     // filtered: segment k's weights, the end half segments 0 and N as
     // segments 1 and N-1
     scalarField& acc = forcing.acc;
+    if (method_ != method::conservative)
+    {
+        for (label k = 0; k <= N; ++k)
+        {
+            const label kW = min(max(k, label(1)), N - 1);
+            scalar w[3];
+            segmentWeights(kW, N, w);
+            for (label o = -1; o <= 1; ++o)
+            {
+                if (w[o + 1] > 0) acc[k] += w[o + 1]*aS[kW + o];
+            }
+        }
+        return;
+    }
+
     scalarField filt(N + 1, Zero);
     for (label k = 1; k < N; ++k)
     {
@@ -262,14 +277,6 @@ void Foam::mppic1D::stressInterpolation::addStressForce
         {
             if (w[o + 1] > 0) filt[k] += w[o + 1]*aS[k + o];
         }
-    }
-    if (method_ != method::conservative)
-    {
-        for (label k = 0; k <= N; ++k)
-        {
-            acc[k] += filt[min(max(k, label(1)), N - 1)];
-        }
-        return;
     }
 
     // conservative (section 5.2.2): a parcel at weight w of segment k feels
@@ -313,6 +320,7 @@ void Foam::mppic1D::stressInterpolation::addStressForce
 void Foam::mppic1D::stressInterpolation::inverseThetaStar
 (
     const columnMesh& column,
+    const scalarField& segmentVolume,
     const List<FixedList<scalar, 3>>& shareV,
     const scalarField& thetaTilde,
     const scalarField& rhoGPadded,
@@ -340,13 +348,20 @@ void Foam::mppic1D::stressInterpolation::inverseThetaStar
     const scalar c = selfForceCap_;
 
     scalarField deposit(N + 1, Zero);
+    const bool shares = method_ == method::conservative;
     for (label k = 1; k < N; ++k)
     {
+        scalar w[3];
+        segmentWeights(k, N, w);
         for (label o = -1; o <= 1; ++o)
         {
-            if (k + o >= 1 && k + o <= N - 1)
+            if (shares)
             {
                 deposit[k + o] += shareV[k][o + 1];
+            }
+            else if (w[o + 1] > 0)
+            {
+                deposit[k + o] += w[o + 1]*segmentVolume[k];
             }
         }
     }

@@ -234,14 +234,16 @@ public:
         void segmentWeights(const label k, const label N, scalar w[3]) const;
 
         //- filtered: 1/theta* per face (0 at the walls and where both
-        //  theta_W and theta^ are 0), from the segments' face shares of
-        //  their volume at x~ (faceShares), theta at x~ [40], the gas
+        //  theta_W and theta^ are 0), from the segment volumes V_k at x~
+        //  [27b] (filtered) or their face shares (faceShares,
+        //  conservative), theta at x~ [40], the gas
         //  density per cell (padded with a ghost at each end) and the
         //  stress slope G0 of the dilute limit; conservative: 1/theta_W
         //  alone
         void inverseThetaStar
         (
             const columnMesh& column,
+            const scalarField& segmentVolume,
             const List<FixedList<scalar, 3>>& shareV,
             const scalarField& thetaTilde,
             const scalarField& rhoGPadded,
