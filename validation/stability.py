@@ -55,7 +55,10 @@ separated and at rest), beside the undamped rows of the same cases (group
 "filtered coupling" repeats them with stressInterpolation filtered
 (doc/scheme.md 5.2.1), which also has rows among the coefficients (P_s 50
 and 500, problem 8 to 60 s), the sampling (1600 cells) and the open ends
-(0.9 U_mf, 2 v_t against a reflecting outlet).
+(0.9 U_mf, 2 v_t against a reflecting outlet). The group "conservative
+coupling" and the rows "*_conservative" do the same for
+stressInterpolation conservative with dragVoidFraction interpolated
+(doc/scheme.md 5.2.2).
 
 Writes validation/results/stability.md and stability.json and prints the
 table.  Run:
@@ -669,6 +672,39 @@ def no_growth(case, spec, span=10.0):
                      "-> %.3g J (last %g s, halves)" % (v1, v2, k1, k2, span)}]
 
 
+def decays_from(t0):
+    """Check: from t0 on (problem 8's bed has formed by 20 s: its theta =
+    0.35 level is within 5 mm of the final one, table.md), the largest
+    parcel speed of each second (from the log, every step) never exceeds
+    that of the second before, and the particles' kinetic energy at the
+    written times never rises: the settling bed's energy decays without
+    growing again (issue 16)."""
+    def decays(case, spec):
+        t, v = speed_history(case, spec)
+        tend = int(round(t[-1]))
+        w = [v[(t > a) & (t <= a + 1)].max() for a in range(int(t0), tend)]
+        rises = [(int(t0) + i + 1, w[i], w[i + 1]) for i in range(len(w) - 1)
+                 if w[i + 1] > w[i]]
+        ts = [float(x) for x in foamio.times(case) if float(x) >= t0 - 1e-9]
+        ke = []
+        for x in ts:
+            p = foamio.parcels(case, x)
+            u = p["U"][:, 1]
+            ke.append(0.5*np.sum(spec["rho"]*np.pi/6*p["d"]**3
+                                 *p["nParticle"]*u*u))
+        kr = [ts[i + 1] for i in range(len(ke) - 1) if ke[i + 1] > ke[i]]
+        text = ("decay from %g s: per-second max speed %.3g -> %.3g m/s, "
+                "%d rise(s)%s; kinetic energy at %d writes %.3g -> %.3g J, "
+                "%d rise(s)%s" % (
+                    t0, w[0], w[-1], len(rises),
+                    (" (first at %d s: %.3g -> %.3g)" % rises[0]) if rises
+                    else "", len(ke), ke[0], ke[-1], len(kr),
+                    (" (first at %g s)" % kr[0]) if kr else ""))
+        return [{"label": "decay", "ours": w[-1], "ref": w[0], "tol": 0,
+                 "ok": not rises and not kr, "text": text}]
+    return decays
+
+
 def slug_velocity(case, spec, tol=5e-3):
     """Problem 7: the theta-weighted centroid falls at the drift-flux slug
     velocity 0.09966 m/s between 2 and 4 s; 0.5% (the issue's tolerance,
@@ -1104,6 +1140,21 @@ def matrix():
                               "alphaPacked": 0.7},
                       cloud={"stressInterpolation": "filtered"},
                       checks=sediment_checks(early=False) + [max_speed]))
+    # the conservative coupling (doc/scheme.md 5.2.2) on the same beds,
+    # every parcel's speed checked: the lone parcels of the P_s 500 tail
+    # included
+    for ps in (50, 500):
+        add(base_spec(name="Ps%g_conservative" % ps, group="coefficients",
+                      what="Ps = %g, stressInterpolation conservative, "
+                      "dragVoidFraction interpolated, to 60 s" % ps,
+                      stress={"type": "HarrisCrighton", "Ps": ps,
+                              "alphaPacked": 0.7},
+                      cloud=CONSERVATIVE,
+                      checks=sediment_checks(early=False) + [max_speed]))
+    add(base_spec(name="sed_long_conservative", group="coefficients",
+                  what="problem 8, stressInterpolation conservative, "
+                  "dragVoidFraction interpolated, 60 s", cloud=CONSERVATIVE,
+                  checks=sediment_checks(early=True) + [max_speed]))
     # ... and what the blend costs where the face force is right: problem 8
     for force in ("sparse", "linear", "filtered"):
         add(base_spec(name="sed_long_%s" % force, group="coefficients",
@@ -1112,12 +1163,13 @@ def matrix():
                       checks=sediment_checks(early=True)))
     # 1600 cells, 20 parcels per cell in the slug: the face force lets the
     # parcels gather into every other segment
-    for force in ("face", "sparse", "linear", "filtered"):
+    for force in ("face", "sparse", "linear", "filtered", "conservative"):
         add(base_spec(name="fine1600_%s" % force, group="sampling",
                       what="1600 cells, 16000 parcels, stressInterpolation "
                       "%s, 1 s" % force, cells=1600, endTime=1,
                       writeInterval=0.25, dt=1e-3,
-                      cloud={"stressInterpolation": force},
+                      cloud=CONSERVATIVE if force == "conservative"
+                      else {"stressInterpolation": force},
                       injection=[{"species": "particles", "nParcels": 16000,
                                   "start": 0.5, "end": 1.0,
                                   "nParticle": 47746.0*500/16000}],
@@ -1284,7 +1336,23 @@ def open_end_rows(add):
                  what="bed at 2 v_t, particles reflect, stressInterpolation "
                  "filtered, 100 s",
                  checks=[packed_at_outlet, packed_bed_pressure]))
+    # ... and the conservative coupling
+    add(bed_spec(name="bed0.9Umf_conservative", group=g, U=0.9*U_MF,
+                 cloud=CONSERVATIVE, what="bed at 0.9 U_mf, "
+                 "stressInterpolation conservative, dragVoidFraction "
+                 "interpolated, 120 s",
+                 checks=[bed_balance, bed_surface, at_rest, max_speed]))
+    add(bed_spec(name="bed2vt_reflect_conservative", group=g, U=0.2,
+                 endTime=100, writeInterval=10, cloud=CONSERVATIVE,
+                 what="bed at 2 v_t, particles reflect, stressInterpolation "
+                 "conservative, dragVoidFraction interpolated, 100 s",
+                 checks=[packed_at_outlet, packed_bed_pressure]))
 
+
+# The conservative coupling (doc/scheme.md 5.2.2) with the drag void
+# fraction it is used with
+CONSERVATIVE = {"stressInterpolation": "conservative",
+                "dragVoidFraction": "interpolated"}
 
 # Collision damping and other settings on the hard cases (the rows
 # "<name>_<tag>"): tag, description, cloudProperties entries, group.
@@ -1296,6 +1364,8 @@ DAMPED = [
      "damping"),
     ("filtered", "stressInterpolation filtered",
      {"stressInterpolation": "filtered"}, "filtered coupling"),
+    ("conservative", "stressInterpolation conservative, dragVoidFraction "
+     "interpolated", CONSERVATIVE, "conservative coupling"),
 ]
 
 

@@ -43,7 +43,8 @@ Foam::mppic1D::gridSystem::gridSystem
     ),
     dtOfDtDx_(0),
     residual_(0),
-    filtered_(false)
+    filtered_(false),
+    perParcel_(false)
 {
     const label N = column.nCells();
     for (scalarField* f : {&tau_, &G_, &p0_, &tau0_, &convection_, &dtDx_,
@@ -324,8 +325,12 @@ void Foam::mppic1D::gridSystem::assembleFiltered
 
     for (label k = 1; k < N; ++k)
     {
+        // filtered: the segment's weights w_o on theta_f and C;
+        // conservative: the shares of its volume and drag-weighted volume
+        // that feel each face (stressInterpolation::faceShares)
         scalar w[3];
         interpolation.segmentWeights(k, N, w);
+        const bool shares = perParcel_;
         const scalar Ac = coeffA_[k];
         const scalar C = coeffC_[k];
         const scalar wM = dt/(1 + dt*Ac);
@@ -336,20 +341,25 @@ void Foam::mppic1D::gridSystem::assembleFiltered
         for (label o = -1; o <= 1; ++o)
         {
             const label f = k + o;
-            if (!(w[o + 1] > 0)) continue;
+            const scalar sV = shares ? shareV_[k][o + 1] : 0;
+            const scalar sB = shares ? shareB_[k][o + 1] : 0;
+            if (!((shares ? sV : w[o + 1]) > 0)) continue;
             const scalar dtau = (t0[f] - t0[f - 1])/h[f];
             const scalar GHi = G[f]/h[f], GLo = G[f - 1]/h[f];
             const label cHi = f - k + 2, cLo = cHi - 1;
 
             // [36]: the drag-coupled part of the parcels' stress force
             const scalar mc =
-                gasActive ? wM*w[o + 1]*(thetaF_[k] - C)*inv[f] : 0;
+                !gasActive ? 0
+              : shares ? wM*(sV - sB)*rAh_[k]*inv[f]
+              : wM*w[o + 1]*(thetaF_[k] - C)*inv[f];
             m0S -= mc*dtau;
             mS[cHi].y() -= mc*GHi;
             mS[cLo].y() += mc*GLo;
 
             // [42]: the part of it the parcels keep
-            const scalar qc = rdtS*w[o + 1]*C*inv[f];
+            const scalar qc =
+                shares ? rdtS*sB*rAh_[k]*inv[f] : rdtS*w[o + 1]*C*inv[f];
             q0S -= qc*dtau;
             qS[cHi].y() -= qc*GHi;
             qS[cLo].y() += qc*GLo;
@@ -579,6 +589,8 @@ void Foam::mppic1D::gridSystem::backSubstitute
         acc[endSeg[side]] = acceleration(f, filtered_ ? 0 : thf);
     }
 
+    forcing.interpolated = false;
+
     // The filtered stress force (section 5.2.1), added to the pressure
     // gradient's acceleration above: segment k (the end half segments as
     // their neighbours 1 and N-1) feels the stress accelerations of faces
@@ -591,20 +603,10 @@ void Foam::mppic1D::gridSystem::backSubstitute
             aS[j] =
                -(tauTilde_[j] - tauTilde_[j - 1])/h[j]*invThetaStar_[j]/rhoS;
         }
-        for (label k = 0; k <= N; ++k)
-        {
-            const label kW = min(max(k, label(1)), N - 1);
-            scalar w[3];
-            interpolation.segmentWeights(kW, N, w);
-            for (label o = -1; o <= 1; ++o)
-            {
-                if (w[o + 1] > 0) acc[k] += w[o + 1]*aS[kW + o];
-            }
-        }
+        interpolation.addStressForce(N, aS, theta, forcing);
     }
 
     // The stress force interpolated within the segments (section 5.2)
-    forcing.interpolated = false;
     if (interpolation.interpolates(stress))
     {
         interpolation.interpolate
@@ -686,9 +688,14 @@ void Foam::mppic1D::gridSystem::solve
     {
         scalarField tau0(1), G0(1);
         stressModel.correct(scalarField(1, Zero), tau0, G0);
+        perParcel_ = interpolation.perParcel(stress);
+        if (perParcel_)
+        {
+            interpolation.faceShares(N, sums, theta, shareV_, shareB_);
+        }
         interpolation.inverseThetaStar
         (
-            column_, sums.volume, sums.thetaTilde, gas.rhoGPadded(),
+            column_, sums.volume, shareV_, sums.thetaTilde, gas.rhoGPadded(),
             G0[0], cloud.rhoS(), cloud.gx(), invThetaStar_
         );
     }
