@@ -442,7 +442,8 @@ void Foam::mppic1D::stressInterpolation::warnGaps
             << dictPath_ << ") leaves the cells either side"
             << " uncoupled, and the particles may rest on a saw-tooth stress"
             << " or cluster into every other segment." << nl
-            << "    Set stressInterpolation sparse (or linear) there" << endl;
+            << "    Set stressInterpolation conservative with dragVoidFraction"
+            << " interpolated there (doc/scheme.md section 5.2.2)" << endl;
     }
 }
 
