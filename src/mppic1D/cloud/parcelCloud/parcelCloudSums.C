@@ -29,7 +29,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "parcelCloud.H"
-#include "stressInterpolation.H"
+#include "parcelForcing.H"
 #include "processorSums.H"
 #include "simdKernels.H"
 #include "simdLanes.H"
@@ -455,7 +455,7 @@ void Foam::mppic1D::parcelCloud::formWeightSums
             // The half cells' parcels are left out, as of [A1]-[A6]
             if (k < 1 || k > N - 1) continue;
             scalar lo, hi;
-            stressInterpolation::parcelWeights(beta, w[j], lo, hi);
+            parcelForcing::faceWeights(beta, w[j], lo, hi);
             // vol b as dragLaw::faceTerms forms it
             const scalar vb = drag ? vol[j]*(1/(1 + dt*D[j])) : vol[j];
             sLo[k] += vol[j]*lo;

@@ -59,6 +59,25 @@ struct parcelForcing
     //- Whether accLo and accHi apply
     bool interpolated = false;
 
+    //- stressInterpolation conservative (doc/scheme.md section 5.2.2):
+    //  the weights of a parcel at hat weight w in its segment on the
+    //  lower and the upper neighbouring face (its own face takes
+    //  1 - lo - hi), beta times the narrow hat plus 1 - beta times the
+    //  wide one: beta (1/2 - w)+ + (1 - beta)(1 - w)/2 and
+    //  beta (w - 1/2)+ + (1 - beta) w/2
+    static inline void faceWeights
+    (
+        const scalar beta,
+        const scalar w,
+        scalar& lo,
+        scalar& hi
+    )
+    {
+        const scalar wide = 0.5*(1 - beta);
+        lo = beta*(w < 0.5 ? 0.5 - w : 0) + wide*(1 - w);
+        hi = beta*(w > 0.5 ? w - 0.5 : 0) + wide*w;
+    }
+
     //- accLo and accHi of n segments, zero
     void zeroInterpolation(const label n)
     {

@@ -31,7 +31,7 @@ Description
 
     With stressInterpolation conservative (section 5.2.2) also, with lo_p and
     hi_p the parcel's weights on the lower and the upper neighbouring face
-    (stressInterpolation::parcelWeights):
+    (parcelForcing::faceWeights):
 
         volumeLo, volumeHi     sum vol_p lo_p, sum vol_p hi_p
         volumeBLo, volumeBHi   sum vol_p b_p lo_p, sum vol_p b_p hi_p
@@ -66,8 +66,8 @@ struct parcelSums
     //- Per face (N + 1): the sums of the class description
     scalarField volume, volumeB, volumeDB, momentumDB, forceDB;
 
-    //- Per face: the continuous stress force's weighted sums (empty
-    //  unless stressInterpolation conservative)
+    //- Per face: the conservative coupling's position-weighted sums
+    //  (empty unless stressInterpolation conservative)
     scalarField volumeLo, volumeHi, volumeBLo, volumeBHi;
 
     //- Size for a column of N cells

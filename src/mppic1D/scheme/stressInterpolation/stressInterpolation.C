@@ -195,7 +195,8 @@ void Foam::mppic1D::stressInterpolation::faceShares
 ) const
 {
     // filtered: the segment's weights times its sums; conservative: those
-    // blended with the sums of each parcel's own weights (parcelWeights)
+    // blended with the sums of each parcel's own weights
+    // (parcelForcing::faceWeights)
     // by the dilute share s_k. A share beyond face 1 or N-1 goes to that
     // face
     shareV.setSize(N + 1);
@@ -294,7 +295,7 @@ void Foam::mppic1D::stressInterpolation::addStressForce
         return aS[min(max(j, label(1)), N - 1)];
     };
     scalar lo0, hi0;
-    parcelWeights(beta, 0.5, lo0, hi0);
+    parcelForcing::faceWeights(beta, 0.5, lo0, hi0);
     const scalar wide = 0.5*(1 - beta);
     scalarField mid(N + 1, Zero);
     for (label k = 1; k < N; ++k)

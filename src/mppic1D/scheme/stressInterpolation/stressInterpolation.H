@@ -166,24 +166,7 @@ public:
             return stressActive && method_ == method::conservative;
         }
 
-        //- conservative: the position-dependent weights on the lower and
-        //  the upper neighbouring face of a parcel at hat weight w in its
-        //  segment (the own face takes 1 - lo - hi): beta (1/2 - w)+ + (1 - beta)(1 - w)/2 and
-        //  beta (w - 1/2)+ + (1 - beta) w/2 (section 5.2.2)
-        static inline void parcelWeights
-        (
-            const scalar beta,
-            const scalar w,
-            scalar& lo,
-            scalar& hi
-        )
-        {
-            const scalar wide = 0.5*(1 - beta);
-            lo = beta*(w < 0.5 ? 0.5 - w : 0) + wide*(1 - w);
-            hi = beta*(w > 0.5 ? w - 0.5 : 0) + wide*w;
-        }
-
-        //- conservative: beta of parcelWeights
+        //- conservative: beta of parcelForcing::faceWeights
         scalar narrowWeight() const { return narrowWeight_; }
 
         //- conservative: the share s_k of the position-dependent weights in
