@@ -74,6 +74,7 @@ SourceFiles
 #include "solidsStressModel.H"
 #include "dampingModel.H"
 #include "fusedParcelKernel.H"
+#include "simdKernels.H"
 #include "parcelSums.H"
 #include "parcelForcing.H"
 #include "columnGas.H"
@@ -273,6 +274,14 @@ private:
 
 
         // Two passes (parcelCloudSums.C, parcelCloudMove.C)
+
+            //- The drag law and the gas state at n [31]-[33] of the drag
+            //  per parcel in the vector kernels
+            simdKernels::dragInputs kernelDrag
+            (
+                const columnGas& gas,
+                const scalar dt
+            ) const;
 
             //- Segment of x~ [24], hat weight, and D_p [6] of m parcels,
             //  with the gas state at n

@@ -36,6 +36,24 @@ Description
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::mppic1D::simdKernels::dragInputs
+Foam::mppic1D::parcelCloud::kernelDrag
+(
+    const columnGas& gas,
+    const scalar dt
+) const
+{
+    const bool drag = drag_->active();
+    return
+    {
+        drag ? drag_->law() : dragLaw{false, 0, false, nullptr, nullptr, 0},
+        drag, gas.rhoGPadded().cdata(), gas.uFace().cdata(), dt,
+        interpolatedEps_,
+        species_.size() == 1 && !parcels_.radiusPerParcel()
+    };
+}
+
+
 void Foam::mppic1D::parcelCloud::provisionalChunk
 (
     const columnGas& gas,
@@ -54,16 +72,10 @@ void Foam::mppic1D::parcelCloud::provisionalChunk
     // The drag per parcel in the vector kernels
     if (perParcelDrag_)
     {
-        const simdKernels::dragInputs in
-        {
-            drag ? drag_->law() : dragLaw{false, 0, false, nullptr, nullptr, 0},
-            drag, gas.rhoGPadded().cdata(), gas.uFace().cdata(), dt,
-            interpolatedEps_,
-            species_.size() == 1 && !parcels_.radiusPerParcel()
-        };
         simdKernels::active().provisional
         (
-            fusedParcelKernel(column_).uniform(), m, x, v, r, in, k, w, D
+            fusedParcelKernel(column_).uniform(), m, x, v, r,
+            kernelDrag(gas, dt), k, w, D
         );
         return;
     }
@@ -231,7 +243,6 @@ void Foam::mppic1D::parcelCloud::draggedSums
     const label n = parcels_.size();
     const scalar* x = parcels_.x().cdata();
     const scalar* v = parcels_.v().cdata();
-    const bool drag = drag_->active();
     const simdKernels& kernels = simdKernels::active();
 
     scalarField& sVol = sums.volume;
@@ -285,18 +296,12 @@ void Foam::mppic1D::parcelCloud::draggedSums
         parcelVolumes(0, chunkSize, vol);
     }
 
+    const simdKernels::dragInputs in = kernelDrag(gas, dt);
+    const fusedParcelKernel kernel(column_);
+
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
         const label m = min(label(chunkSize), n - p0);
-        provisionalChunk
-        (
-            gas, m, x + p0, v + p0, parcels_.radii(p0, m, r), dt, seg, w,
-            D + p0
-        );
-        if (!drag)
-        {
-            std::fill(D + p0, D + p0 + m, scalar(0));
-        }
         if (!oneVolume)
         {
             parcelVolumes(p0, m, vol);
@@ -305,7 +310,8 @@ void Foam::mppic1D::parcelCloud::draggedSums
         label kMin, kMax;
         kernels.dragSums
         (
-            m, seg, w, v + p0, D + p0, vol, dt, kMin, kMax, t, lanes
+            kernel.uniform(), m, x + p0, v + p0, parcels_.radii(p0, m, r),
+            vol, oneVolume, in, seg, w, D + p0, kMin, kMax, t, lanes
         );
         if (kMax - kMin <= 1)
         {

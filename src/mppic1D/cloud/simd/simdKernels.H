@@ -174,18 +174,21 @@ struct simdKernels
         scalar* wNew, label kNewRange[2], scalar* vMax
     );
 
-    //- The sums of m > 0 parcels of the drag per parcel (segment k of x~,
-    //  weight w, velocity v, D, volume vol): the range kMin .. kMax of k;
-    //  into t the face-sum terms [A1]-[A6] of dragLaw::faceTerms (vol b,
-    //  vol D b, vol D b v) and theta(x~)'s [40] (1 - w) vol and w vol; for
-    //  segments kMin, kMin + 1 (kMax - kMin <= 1), per segment lanes of
-    //  vol and of the five terms
+    //- The sums of m > 0 parcels of the drag per parcel on a uniform
+    //  column (x, v, radius r as stored, volume vol, oneVolume: vol[0] for
+    //  all): the range kMin .. kMax of the segments of x~, D as provisional
+    //  forms it (0 without drag); for segments kMin, kMin + 1 (kMax - kMin
+    //  <= 1), per segment lanes of vol and of the five terms of the sums:
+    //  the face-sum terms [A1]-[A6] of dragLaw::faceTerms (vol b, vol D b,
+    //  vol D b v) and theta(x~)'s [40] (1 - w) vol and w vol; otherwise
+    //  the segment k and weight w of each x~ and the five terms into t
     void (*dragSums)
     (
-        const label m, const label* k, const scalar* w, const scalar* v,
-        const scalar* D, const scalar* vol, const scalar dt, label& kMin,
-        label& kMax, scalar t[5][fusedParcelKernel::maxChunk],
-        scalar lanes[2][6][8]
+        const column&, const label m, const scalar* x, const scalar* v,
+        const float* r, const scalar* vol, const bool oneVolume,
+        const dragInputs&, label* k,
+        scalar* w, scalar* D, label& kMin, label& kMax,
+        scalar t[5][fusedParcelKernel::maxChunk], scalar lanes[2][6][8]
     );
 
     //- mppicColumn::sorted on a uniform column: the number of parcels

@@ -37,17 +37,25 @@ Description
     what a restart recomputes.
 
     The drag per parcel (the Re^(2/3) term, or radii that vary within a
-    species: parcelCloud's perParcelDrag_): provisional locates the x~
-    of a chunk and evaluates D of the drag law (dragLaw.H) per parcel,
-    dragSums forms the terms of the sums and their lanes,
-    moveDragged moves the chunk with it, each in loops that the compiler
-    vectorises: the table entries of a chunk in one or two segments are
-    selected from registers, the others read one by one. The operations
-    are those of parcelCloud's two passes in their order, but for
-    Re^(2/3) (dragLaw::twoThirdsPower); elementwise, so every path gives
-    the same bits.
+    species: parcelCloud's perParcelDrag_): dragSums finds the range of
+    the segments of a chunk's x~ and, for a chunk in one or two segments
+    (nearly all of sorted parcels), locates x~, evaluates D of the drag
+    law (dragLaw.H) and adds the terms of the sums to their lanes in one
+    loop of registers (laneSumsLoop, D kept); other chunks take
+    provisional (x~ located and D evaluated per parcel) and the terms per
+    parcel. moveDragged moves the chunk with the kept D. Those are loops
+    that the compiler vectorises: the table entries of a chunk in one or
+    two segments are selected from registers, the others read one by
+    one. The operations are those of parcelCloud's two passes in their
+    order, but for Re^(2/3) (dragLaw::twoThirdsPower); elementwise, so
+    every path gives the same bits.
 
 \*---------------------------------------------------------------------------*/
+
+// The formulas of dragLaw.H over this unit's vector registers are inlined:
+// no ABI of a vector argument or result applies (GCC warns at the end of
+// the unit, where the instruction set is popped)
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace
 {
@@ -689,10 +697,129 @@ mppic1D_lane scalar lawD
     {
         return Ds*f1;
     }
-    const scalar rhoG = (1 - w)*rhoLo + w*rhoHi;
+    const scalar rhoG = dragLaw::interpolated(rhoLo, rhoHi, w);
     const scalar du = uG - v;
     const scalar Re = law.cRe*rhoG*std::fabs(du)*r;
     return dragLaw::rate(Ds, f1, f2, dragLaw::twoThirdsPower(Re));
+}
+
+
+// The gas state of the drag law [31]-[33] that a parcel of segment k (x~
+// at upper weight w, velocity v) takes: the void-fraction factors of its
+// upwind cell e [33] (or interpolated between the segment's cells:
+// InterpEps), the rho_G of the segment's cells and u_G of its face. The
+// entries of cells kMin .. kMin + 2 (padded: N + 2 of them) and of faces
+// kMin, kMin + 1 (N + 1) are kept, so that in a chunk of segments kMin,
+// kMin + 1 (Few) they are selected, not read
+template<bool Few, bool Reynolds, bool InterpEps>
+struct lawCells
+{
+    const scalar* __restrict__ f1;
+    const scalar* __restrict__ f2;
+    const scalar* __restrict__ rhoG;
+    const scalar* __restrict__ uFace;
+    label kMin;
+    bool hasF1;
+    scalar f10, f11, f12, f20, f21, f22, r0, r1, r2, g0, g1;
+
+    lawCells(const dragLaw& law, const simdKernels::dragInputs& in,
+        const label kMin_, const label N)
+    :
+        f1(law.f1),
+        f2(Reynolds ? law.f2 : law.f1),
+        rhoG(in.rhoG),
+        uFace(in.uFace),
+        kMin(kMin_),
+        hasF1(law.f1)
+    {
+        const label c1 = kMin + 1 < N + 1 ? kMin + 1 : N + 1;
+        const label c2 = kMin + 2 < N + 1 ? kMin + 2 : N + 1;
+        const label u1 = kMin + 1 < N ? kMin + 1 : N;
+        f10 = f1 ? f1[kMin] : 1;
+        f11 = f1 ? f1[c1] : 1;
+        f12 = f1 ? f1[c2] : 1;
+        f20 = Reynolds ? f2[kMin] : 0;
+        f21 = Reynolds ? f2[c1] : 0;
+        f22 = Reynolds ? f2[c2] : 0;
+        r0 = Reynolds ? rhoG[kMin] : 0;
+        r1 = Reynolds ? rhoG[c1] : 0;
+        r2 = Reynolds ? rhoG[c2] : 0;
+        g0 = Reynolds ? uFace[kMin] : 0;
+        g1 = Reynolds ? uFace[u1] : 0;
+    }
+
+    //- F1, F2 (the factors), rLo, rHi (rho_G of the lower and upper
+    //  cell) and uG of a parcel
+    mppic1D_lane void of
+    (
+        const label kj,
+        const scalar vj,
+        const scalar wj,
+        scalar& F1,
+        scalar& F2,
+        scalar& rLo,
+        scalar& rHi,
+        scalar& uG
+    ) const
+    {
+        const label e = vj > 0 ? kj + 1 : kj;
+        const bool hi = kj != kMin;
+        if (InterpEps && Few)
+        {
+            // Selected from registers, then the factor 1 of no f1 (the
+            // interpolated 1 need not be 1): no branch in the loop
+            const scalar F1i =
+                dragLaw::interpolated
+                (
+                    entry<Few>(f1, kj, kMin, f10, f11, f12),
+                    entry<Few>(f1, kj + 1, kMin, f10, f11, f12), wj
+                );
+            F1 = hasF1 ? F1i : 1;
+            F2 =
+                Reynolds
+              ? dragLaw::interpolated
+                (
+                    entry<Few>(f2, kj, kMin, f20, f21, f22),
+                    entry<Few>(f2, kj + 1, kMin, f20, f21, f22), wj
+                )
+              : 0;
+        }
+        else if (InterpEps)
+        {
+            F1 =
+                f1
+              ? dragLaw::interpolated
+                (
+                    entry<Few>(f1, kj, kMin, f10, f11, f12),
+                    entry<Few>(f1, kj + 1, kMin, f10, f11, f12), wj
+                )
+              : 1;
+            F2 =
+                Reynolds
+              ? dragLaw::interpolated
+                (
+                    entry<Few>(f2, kj, kMin, f20, f21, f22),
+                    entry<Few>(f2, kj + 1, kMin, f20, f21, f22), wj
+                )
+              : 0;
+        }
+        else
+        {
+            // (Few: the entries of no f1 are 1)
+            F1 = Few || f1 ? entry<Few>(f1, e, kMin, f10, f11, f12) : 1;
+            F2 = Reynolds ? entry<Few>(f2, e, kMin, f20, f21, f22) : 0;
+        }
+        rLo = !Reynolds ? 0 : Few ? (hi ? r1 : r0) : rhoG[kj];
+        rHi = !Reynolds ? 0 : Few ? (hi ? r2 : r1) : rhoG[kj + 1];
+        uG = !Reynolds ? 0 : Few ? (hi ? g1 : g0) : uFace[kj];
+    }
+};
+
+
+// D_s of the radius all parcels share (or c)
+mppic1D_lane scalar sharedStokesRate(const dragLaw& law, const float* r)
+{
+    return law.perRadius ? dragLaw::stokesRate(law.c, r[0]) : law.c;
 }
 
 
@@ -714,64 +841,17 @@ mppic1D_lane void lawLoop
 )
 {
     const dragLaw law = in.law;
-    const scalar Ds0 =
-        law.perRadius ? dragLaw::stokesRate(law.c, r[0]) : law.c;
-    const scalar* __restrict__ f1 = law.f1;
-    const scalar* __restrict__ f2 = Reynolds ? law.f2 : law.f1;
-    const scalar* __restrict__ rhoG = in.rhoG;
-    const scalar* __restrict__ uFace = in.uFace;
-
-    // The entries of cells kMin .. kMin + 2 (padded: N + 2 of them) and
-    // of faces kMin, kMin + 1 (N + 1)
-    const label c1 = kMin + 1 < N + 1 ? kMin + 1 : N + 1;
-    const label c2 = kMin + 2 < N + 1 ? kMin + 2 : N + 1;
-    const label u1 = kMin + 1 < N ? kMin + 1 : N;
-    const scalar f10 = f1 ? f1[kMin] : 1, f11 = f1 ? f1[c1] : 1;
-    const scalar f12 = f1 ? f1[c2] : 1;
-    const scalar f20 = Reynolds ? f2[kMin] : 0, f21 = Reynolds ? f2[c1] : 0;
-    const scalar f22 = Reynolds ? f2[c2] : 0;
-    const scalar r0 = Reynolds ? rhoG[kMin] : 0, r1 = Reynolds ? rhoG[c1] : 0;
-    const scalar r2 = Reynolds ? rhoG[c2] : 0;
-    const scalar g0 = Reynolds ? uFace[kMin] : 0, g1 = Reynolds ? uFace[u1] : 0;
+    const scalar Ds0 = sharedStokesRate(law, r);
+    const lawCells<Few, Reynolds, InterpEps> cells(law, in, kMin, N);
 
     // The entries of each parcel, then D (two loops: one would not
-    // vectorise)
+    // vectorise where the entries are read)
     const label nMax = fusedParcelKernel::maxChunk;
     scalar F1[nMax], F2[nMax], rLo[nMax], rHi[nMax], uG[nMax];
     #pragma GCC ivdep
     for (label j = 0; j < m; ++j)
     {
-        const label kj = k[j];
-        const label e = v[j] > 0 ? kj + 1 : kj;
-        const bool hi = kj != kMin;
-        if (InterpEps)
-        {
-            const scalar wj = w[j];
-            F1[j] =
-                f1
-              ? dragLaw::interpolated
-                (
-                    entry<Few>(f1, kj, kMin, f10, f11, f12),
-                    entry<Few>(f1, kj + 1, kMin, f10, f11, f12), wj
-                )
-              : 1;
-            F2[j] =
-                Reynolds
-              ? dragLaw::interpolated
-                (
-                    entry<Few>(f2, kj, kMin, f20, f21, f22),
-                    entry<Few>(f2, kj + 1, kMin, f20, f21, f22), wj
-                )
-              : 0;
-        }
-        else
-        {
-            F1[j] = f1 ? entry<Few>(f1, e, kMin, f10, f11, f12) : 1;
-            F2[j] = Reynolds ? entry<Few>(f2, e, kMin, f20, f21, f22) : 0;
-        }
-        rLo[j] = !Reynolds ? 0 : Few ? (hi ? r1 : r0) : rhoG[kj];
-        rHi[j] = !Reynolds ? 0 : Few ? (hi ? r2 : r1) : rhoG[kj + 1];
-        uG[j] = !Reynolds ? 0 : Few ? (hi ? g1 : g0) : uFace[kj];
+        cells.of(k[j], v[j], w[j], F1[j], F2[j], rLo[j], rHi[j], uG[j]);
     }
     #pragma GCC ivdep
     for (label j = 0; j < m; ++j)
@@ -839,7 +919,10 @@ mppic1D_lane void prefetchNext(const T* p, const label j0, const label n)
 }
 
 
-void provisional
+// Segment and weight of x~ [24] of m parcels (reflected at the walls, as
+// parcelCloud::provisionalChunk), in blocks, each asking for a block of
+// the next chunk's x, v (and radii and D where formed)
+mppic1D_lane void locateProvisional
 (
     const simdKernels::column& col,
     const label m,
@@ -852,8 +935,6 @@ void provisional
     scalar* __restrict__ D
 )
 {
-    // Located in blocks, each asking for a block of the next chunk's x, v
-    // (and radii and D where formed)
     const label block = 32;
     for (label j0 = 0; j0 < m; j0 += block)
     {
@@ -867,6 +948,35 @@ void provisional
         }
         locateUniform<true>(n, x + j0, v + j0, col, in.dt, k + j0, w + j0);
     }
+}
+
+
+// call(PerRadius, Reynolds) of the drag inputs: D_s per parcel,
+// or once where the parcels share a radius; the Re term or not
+#define mppic1D_dragForms(in, call)                                          \
+    {                                                                        \
+        const bool perRadius_ = (in).law.perRadius && !(in).oneRadius;       \
+        if ((in).law.f2 && perRadius_) { call(true, true); }                 \
+        else if ((in).law.f2) { call(false, true); }                         \
+        else if (perRadius_) { call(true, false); }                          \
+        else { call(false, false); }                                         \
+    }
+
+
+void provisional
+(
+    const simdKernels::column& col,
+    const label m,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const float* __restrict__ r,
+    const simdKernels::dragInputs& in,
+    label* __restrict__ k,
+    scalar* __restrict__ w,
+    scalar* __restrict__ D
+)
+{
+    locateProvisional(col, m, x, v, r, in, k, w, D);
     if (!in.drag || m == 0)
     {
         return;
@@ -874,14 +984,7 @@ void provisional
 
     #define callProvisionalLoop(PerRadius, Re)                                \
         provisionalLoop<PerRadius, Re>(m, v, r, col, in, k, w, D)
-
-    // D_s per parcel, or once where the parcels share a radius
-    const bool perRadius = in.law.perRadius && !in.oneRadius;
-    if (in.law.f2 && perRadius) callProvisionalLoop(true, true);
-    else if (in.law.f2) callProvisionalLoop(false, true);
-    else if (perRadius) callProvisionalLoop(true, false);
-    else callProvisionalLoop(false, false);
-
+    mppic1D_dragForms(in, callProvisionalLoop)
     #undef callProvisionalLoop
 }
 
@@ -1043,40 +1146,514 @@ mppic1D_lane void segmentLaneSums
 }
 
 
-// The sums of the drag per parcel (parcelCloud::draggedSums): the terms
-// of dragLaw::faceTerms per parcel (vectorised), and for a chunk in
-// segments kMin, kMin + 1 (the chunk's range) per segment lanes of vol, of
-// the terms and of theta(x~)'s (1 - w) vol and w vol, one segment a loop
-// (six sums of eight lanes each: in the registers of any path)
+// The face-sum terms of dragLaw::faceTerms and theta(x~)'s [40] (1 - w)
+// vol and w vol of a parcel of D, volume vol, velocity v, weight w (V: a
+// scalar, or a register of them)
+template<class V>
+mppic1D_lane void sumTerms
+(
+    const V& dt,
+    const V& D,
+    const V& vol,
+    const V& v,
+    const V& w,
+    V& t0,
+    V& t1,
+    V& t2,
+    V& t3,
+    V& t4
+)
+{
+    dragLaw::faceTerms(dt, D, vol, v, t0, t1, t2);
+    t3 = (scalar(1) - w)*vol;
+    t4 = w*vol;
+}
+
+
+// Re^(2/3) in a register (dragLaw::twoThirdsPowerOf: the bits of the
+// scalar path)
+template<int Wr>
+mppic1D_lane simd::lanesOf<Wr, 1> twoThirdsPowerLanes
+(
+    const simd::lanesOf<Wr, 1>& Re
+)
+{
+    typedef typename simd::registerOf<Wr>::value V;
+    typedef uint64_t U __attribute__((vector_size(Wr*sizeof(uint64_t))));
+    return {dragLaw::twoThirdsPowerOf<V, U>(Re.a)};
+}
+
+template<>
+mppic1D_lane simd::lanesOf<1, 1> twoThirdsPowerLanes<1>
+(
+    const simd::lanesOf<1, 1>& Re
+)
+{
+    return {dragLaw::twoThirdsPower(Re.a)};
+}
+
+
+// What the sums of a chunk in segments kMin, kMin + 1 take in registers:
+// the column, the drag law, the entries of its cells (lawCells) and the
+// constant weights of the wall segments
+struct laneLaw
+{
+    scalar lo, hi, xc0, rdx, dt, kk0, km1;
+    scalar c, cRe, Ds0, r0, vol0;
+    scalar f10, f11, f12, f20, f21, f22, rh0, rh1, rh2, g0, g1;
+    bool hasF1;
+
+    // The lower segment's weight fixed (segment 0: 1, N: 0) or the upper's
+    // (segment N: 0)
+    bool loFixed, hiFixed;
+    scalar wLo, wHi;
+};
+
+
+// D and the six terms of parcels j .. j + Wr - 1 of a chunk in segments
+// kMin, kMin + 1 (Span: both), as provisional and dragSums form them, in
+// one register of Wr lanes, added to the lanes of the lower segment (a0)
+// and the upper one (a1): the operations of locateUniform, lawCells (Few),
+// lawD, sumTerms and segmentLaneSums, in their order
+template
+<
+    int Wr, bool Span, bool PerRadius, bool Reynolds, bool InterpEps,
+    bool OneVolume
+>
+mppic1D_lane void laneTerms
+(
+    const laneLaw& c,
+    const label j,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const float* __restrict__ r,
+    const scalar* __restrict__ vol,
+    scalar* __restrict__ D,
+    simd::lanesOf<Wr, 1> t[6],
+    simd::masksOf<Wr, 1>& upper
+)
+{
+    typedef simd::lanesOf<Wr, 1> R;
+    auto b = [](const scalar y) { return simd::broadcastOf<Wr, 1>::value(y); };
+    const R zero = b(0), one = b(1);
+
+    // x~ [24], its segment (upper: kMin + 1) and weight [23]
+    const R xv = simd::memoryOf<Wr, 1>::load(x + j);
+    const R vv = simd::memoryOf<Wr, 1>::load(v + j);
+    const R y = reflected(advanced(xv, vv, b(c.dt)), b(c.lo), b(c.hi));
+    const R s = uniformCoordinate(y, b(c.xc0), b(c.rdx));
+    upper = aboveSegment(s, b(Span ? c.kk0 : GREAT));
+    R w = s - (Span ? select(upper, b(c.kk0), b(c.km1)) : b(c.km1));
+    if (c.loFixed)
+    {
+        w = select(upper, w, b(c.wLo));
+    }
+    if (Span && c.hiFixed)
+    {
+        w = select(upper, b(c.wHi), w);
+    }
+
+    // The factors of the upwind cell e = k + (v > 0) [33], or
+    // interpolated; rho_G of the segment's cells, u_G of its face
+    const auto up = vv > zero;
+    const R e1lo = select(upper, b(c.f11), b(c.f10));
+    const R e1hi = select(upper, b(c.f12), b(c.f11));
+    const R e2lo = select(upper, b(c.f21), b(c.f20));
+    const R e2hi = select(upper, b(c.f22), b(c.f21));
+    R F1, F2;
+    if (InterpEps)
+    {
+        F1 = {dragLaw::interpolated(e1lo.a, e1hi.a, w.a)};
+        if (!c.hasF1)
+        {
+            F1 = one;
+        }
+        F2 = {dragLaw::interpolated(e2lo.a, e2hi.a, w.a)};
+    }
+    else
+    {
+        F1 = select(up, e1hi, e1lo);
+        F2 = select(up, e2hi, e2lo);
+    }
+
+    // D [6] (lawD)
+    const R rv = PerRadius || Reynolds ? simd::loadFloats<Wr>(r + j) : b(c.r0);
+    const R Ds =
+        PerRadius ? b(c.c)/simd::roundedToFloat(rv*rv) : b(c.Ds0);
+    R Dv;
+    if (Reynolds)
+    {
+        const R rLo = select(upper, b(c.rh1), b(c.rh0));
+        const R rHi = select(upper, b(c.rh2), b(c.rh1));
+        const R uG = select(upper, b(c.g1), b(c.g0));
+        const R rhoG = {dragLaw::interpolated(rLo.a, rHi.a, w.a)};
+        const R Re = b(c.cRe)*rhoG*simd::magLanes(uG - vv)*rv;
+        Dv = {dragLaw::rate(Ds.a, F1.a, F2.a, twoThirdsPowerLanes<Wr>(Re).a)};
+    }
+    else
+    {
+        Dv = Ds*F1;
+    }
+    simd::memoryOf<Wr, 1>::store(D + j, Dv);
+
+    // The terms (sumTerms: dragLaw::faceTerms, theta(x~)'s)
+    const R vl = OneVolume ? b(c.vol0) : simd::memoryOf<Wr, 1>::load(vol + j);
+    t[0] = vl;
+    sumTerms
+    (
+        b(c.dt).a, Dv.a, vl.a, vv.a, w.a, t[1].a, t[2].a, t[3].a, t[4].a,
+        t[5].a
+    );
+}
+
+
+// The terms t of a register added to the lanes of the lower segment (a0)
+// and the upper one (a1), as segmentLaneSums adds them
+template<int Wr, bool Span>
+mppic1D_lane void addLaneTerms
+(
+    const simd::lanesOf<Wr, 1> t[6],
+    const simd::masksOf<Wr, 1>& upper,
+    simd::lanesOf<Wr, 1> a0[6],
+    simd::lanesOf<Wr, 1> a1[6]
+)
+{
+    const simd::lanesOf<Wr, 1> zero = simd::broadcastOf<Wr, 1>::value(0);
+    for (int i = 0; i < 6; ++i)
+    {
+        if (Span)
+        {
+            a0[i] = a0[i] + select(upper, zero, t[i]);
+            a1[i] = a1[i] + select(upper, t[i], zero);
+        }
+        else
+        {
+            a0[i] = a0[i] + t[i];
+        }
+    }
+}
+
+
+// The sums of a chunk whose x~ lie in segments kMin, kMin + 1 (Span: both)
+// in registers: per segment lanes of vol and the five terms of dragSums
+// (lane l: parcels j = l mod 8), D kept. Eight lanes in passes of one
+// register each (the twelve sums of a register, the constants and the
+// work of a parcel fit the registers of every path); the last m mod 8
+// parcels in lanes 0 .. m mod 8 - 1, one a time
+template<bool Span, bool PerRadius, bool Reynolds, bool InterpEps, bool OneVolume>
+mppic1D_lane void laneSumsLoop
+(
+    const laneLaw& c,
+    const label m,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const float* __restrict__ r,
+    const scalar* __restrict__ vol,
+    scalar* __restrict__ D,
+    scalar lanes[2][6][8]
+)
+{
+    typedef simd::lanesOf<W, 1> R;
+    const label m8 = m - m % 8;
+    auto terms = [&](const label j, R t[6], simd::masksOf<W, 1>& u)
+    {
+        laneTerms<W, Span, PerRadius, Reynolds, InterpEps, OneVolume>
+        (
+            c, j, x, v, r, vol, D, t, u
+        );
+    };
+    for (int h = 0; h < 8; h += W)
+    {
+        const R zero = simd::broadcastOf<W, 1>::value(0);
+        R a0[6] = {zero, zero, zero, zero, zero, zero};
+        R a1[6] = {zero, zero, zero, zero, zero, zero};
+        // Two registers of parcels a step (j8, j8 + 8): their chains of
+        // operations are independent, so the processor overlaps them;
+        // then added in the order of the parcels
+        label j8 = 0;
+        for (; j8 + 16 <= m8; j8 += 16)
+        {
+            if (h == 0)
+            {
+                // The next chunk's parcels asked for from memory (D for
+                // writing), a cache line of each a step
+                const label n = j8 + fusedParcelKernel::maxChunk;
+                __builtin_prefetch(x + n);
+                __builtin_prefetch(v + n);
+                __builtin_prefetch(x + n + 8);
+                __builtin_prefetch(v + n + 8);
+                __builtin_prefetch(D + n, 1);
+                __builtin_prefetch(D + n + 8, 1);
+                if (PerRadius || Reynolds)
+                {
+                    __builtin_prefetch(r + n);
+                }
+            }
+            R t0[6], t1[6];
+            simd::masksOf<W, 1> u0, u1;
+            terms(j8 + h, t0, u0);
+            terms(j8 + 8 + h, t1, u1);
+            addLaneTerms<W, Span>(t0, u0, a0, a1);
+            addLaneTerms<W, Span>(t1, u1, a0, a1);
+        }
+        for (; j8 < m8; j8 += 8)
+        {
+            R t0[6];
+            simd::masksOf<W, 1> u0;
+            terms(j8 + h, t0, u0);
+            addLaneTerms<W, Span>(t0, u0, a0, a1);
+        }
+        for (int i = 0; i < 6; ++i)
+        {
+            simd::memoryOf<W, 1>::store(lanes[0][i] + h, a0[i]);
+            simd::memoryOf<W, 1>::store(lanes[1][i] + h, a1[i]);
+        }
+    }
+    for (label j = m8; j < m; ++j)
+    {
+        typedef simd::lanesOf<1, 1> S;
+        S a0[6], a1[6];
+        for (int i = 0; i < 6; ++i)
+        {
+            a0[i].a = lanes[0][i][j - m8];
+            a1[i].a = lanes[1][i][j - m8];
+        }
+        S t[6];
+        simd::masksOf<1, 1> u;
+        laneTerms<1, Span, PerRadius, Reynolds, InterpEps, OneVolume>
+        (
+            c, j, x, v, r, vol, D, t, u
+        );
+        addLaneTerms<1, Span>(t, u, a0, a1);
+        for (int i = 0; i < 6; ++i)
+        {
+            lanes[0][i][j - m8] = a0[i].a;
+            lanes[1][i][j - m8] = a1[i].a;
+        }
+    }
+}
+
+
+// The range kMin .. kMax of the segments of the x~ of m parcels, from the
+// range of their coordinates s (uniformSegment is monotonic in s)
+mppic1D_lane void provisionalRange
+(
+    const simdKernels::column& col,
+    const label m,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const scalar dt,
+    label& kMin,
+    label& kMax
+)
+{
+    typedef simd::lanesOf<W, 1> R;
+    auto b = [](const scalar y) { return simd::broadcastOf<W, 1>::value(y); };
+    const R lo = b(col.lo), hi = b(col.hi), xc0 = b(col.xc0), rdx = b(col.rdx);
+    const R dtL = b(dt);
+    R sMin = b(GREAT), sMax = b(-GREAT);
+    label j = 0;
+    for (; j + W <= m; j += W)
+    {
+        const R xv = simd::memoryOf<W, 1>::load(x + j);
+        const R vv = simd::memoryOf<W, 1>::load(v + j);
+        const R s =
+            uniformCoordinate(reflected(advanced(xv, vv, dtL), lo, hi), xc0, rdx);
+        sMin = simd::minLanes(sMin, s);
+        sMax = simd::maxLanes(sMax, s);
+    }
+    scalar s0 = simd::registerMin<W>(sMin), s1 = simd::registerMax<W>(sMax);
+    for (; j < m; ++j)
+    {
+        const scalar s =
+            uniformCoordinate
+            (
+                reflected(advanced(x[j], v[j], dt), col.lo, col.hi), col.xc0,
+                col.rdx
+            );
+        s0 = s < s0 ? s : s0;
+        s1 = s > s1 ? s : s1;
+    }
+    kMin = uniformSegment(s0, col.N);
+    kMax = uniformSegment(s1, col.N);
+}
+
+
+// The sums of a chunk in segments kMin, kMin + 1 in registers
+// (laneSumsLoop), for the drag law's form
+void laneDragSums
+(
+    const simdKernels::column& col,
+    const label m,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const float* __restrict__ r,
+    const scalar* __restrict__ vol,
+    const bool oneVolume,
+    const simdKernels::dragInputs& in,
+    const label kMin,
+    const label kMax,
+    scalar* __restrict__ D,
+    scalar lanes[2][6][8]
+)
+{
+    const dragLaw& law = in.law;
+    const label N = col.N;
+    const bool Re = law.f2;
+    laneLaw c;
+    c.lo = col.lo;
+    c.hi = col.hi;
+    c.xc0 = col.xc0;
+    c.rdx = col.rdx;
+    c.dt = in.dt;
+    c.kk0 = scalar(kMin);
+    c.km1 = scalar(kMin - 1);
+    c.c = law.c;
+    c.cRe = law.cRe;
+    c.Ds0 = sharedStokesRate(law, r);
+    c.r0 = r[0];
+    c.vol0 = vol[0];
+    c.hasF1 = law.f1;
+    auto entries = [&c](const auto& cells)
+    {
+        c.f10 = cells.f10;
+        c.f11 = cells.f11;
+        c.f12 = cells.f12;
+        c.f20 = cells.f20;
+        c.f21 = cells.f21;
+        c.f22 = cells.f22;
+        c.rh0 = cells.r0;
+        c.rh1 = cells.r1;
+        c.rh2 = cells.r2;
+        c.g0 = cells.g0;
+        c.g1 = cells.g1;
+    };
+    if (Re)
+    {
+        entries(lawCells<true, true, false>(law, in, kMin, N));
+    }
+    else
+    {
+        entries(lawCells<true, false, false>(law, in, kMin, N));
+    }
+    c.loFixed = kMin == 0 || kMin == N;
+    c.wLo = kMin == 0 ? 1 : 0;
+    c.hiFixed = kMin + 1 == N;
+    c.wHi = 0;
+
+    const bool span = kMax > kMin;
+    const bool perRadius = law.perRadius && !in.oneRadius;
+    #define callLaneSums(Span, PerRadius, Reynolds, Interp)                  \
+        if (oneVolume)                                                       \
+        {                                                                    \
+            laneSumsLoop<Span, PerRadius, Reynolds, Interp, true>            \
+            (c, m, x, v, r, vol, D, lanes);                                  \
+        }                                                                    \
+        else                                                                 \
+        {                                                                    \
+            laneSumsLoop<Span, PerRadius, Reynolds, Interp, false>           \
+            (c, m, x, v, r, vol, D, lanes);                                  \
+        }
+    #define callLaneSumsSpan(PerRadius, Reynolds)                            \
+        if (span && in.interpolateEps)                                       \
+        {                                                                    \
+            callLaneSums(true, PerRadius, Reynolds, true)                    \
+        }                                                                    \
+        else if (span)                                                       \
+        {                                                                    \
+            callLaneSums(true, PerRadius, Reynolds, false)                   \
+        }                                                                    \
+        else if (in.interpolateEps)                                          \
+        {                                                                    \
+            callLaneSums(false, PerRadius, Reynolds, true)                   \
+        }                                                                    \
+        else                                                                 \
+        {                                                                    \
+            callLaneSums(false, PerRadius, Reynolds, false)                  \
+        }
+    if (Re && perRadius) { callLaneSumsSpan(true, true) }
+    else if (Re) { callLaneSumsSpan(false, true) }
+    else if (perRadius) { callLaneSumsSpan(true, false) }
+    else { callLaneSumsSpan(false, false) }
+    #undef callLaneSumsSpan
+    #undef callLaneSums
+}
+
+
+// The sums of the drag per parcel (parcelCloud::draggedSums): the range of
+// the segments of x~; for a chunk in segments kMin, kMin + 1 (nearly
+// every chunk of sorted parcels) D of the drag law and the sums in
+// registers (laneDragSums); otherwise x~ located (locateProvisional), D as
+// provisional forms it and the terms of the sums per parcel (sumTerms: the
+// face sums [A1]-[A6], theta(x~)'s [40]), for a chunk in segments kMin,
+// kMin + 1 (without drag) per segment lanes of vol, of the terms, one
+// segment a loop
 void dragSums
 (
+    const simdKernels::column& col,
     const label m,
-    const label* __restrict__ k,
-    const scalar* __restrict__ w,
+    const scalar* __restrict__ x,
     const scalar* __restrict__ v,
-    const scalar* __restrict__ D,
+    const float* __restrict__ r,
     const scalar* __restrict__ vol,
-    const scalar dt,
+    const bool oneVolume,
+    const simdKernels::dragInputs& in,
+    label* __restrict__ k,
+    scalar* __restrict__ w,
+    scalar* __restrict__ D,
     label& kMin,
     label& kMax,
     scalar t[5][fusedParcelKernel::maxChunk],
     scalar lanes[2][6][8]
 )
 {
-    segmentRange(m, k, kMin, kMax);
+    // Drag and x~ in two neighbouring segments (nearly every chunk of
+    // sorted parcels): the sums in registers. (The Re term takes the
+    // radius per parcel as D_s does: ORourke's law)
+    provisionalRange(col, m, x, v, in.dt, kMin, kMax);
+    const bool few = kMax - kMin <= 1;
+    if
+    (
+        in.drag && few
+     && !(in.law.f2 && !(in.law.perRadius || in.oneRadius))
+    )
+    {
+        laneDragSums
+        (
+            col, m, x, v, r, vol, oneVolume, in, kMin, kMax, D, lanes
+        );
+        return;
+    }
+
+    locateProvisional(col, m, x, v, r, in, k, w, D);
     scalar* __restrict__ t0 = t[0];
     scalar* __restrict__ t1 = t[1];
     scalar* __restrict__ t2 = t[2];
     scalar* __restrict__ t3 = t[3];
     scalar* __restrict__ t4 = t[4];
+    if (in.drag)
+    {
+        #define callProvisionalLoop(PerRadius, Re)                            \
+            provisionalLoop<PerRadius, Re>(m, v, r, col, in, k, w, D)
+        mppic1D_dragForms(in, callProvisionalLoop)
+        #undef callProvisionalLoop
+    }
+    else
+    {
+        for (label j = 0; j < m; ++j)
+        {
+            D[j] = 0;
+        }
+    }
     #pragma GCC ivdep
     for (label j = 0; j < m; ++j)
     {
-        dragLaw::faceTerms(dt, D[j], vol[j], v[j], t0[j], t1[j], t2[j]);
-        t3[j] = (1 - w[j])*vol[j];
-        t4[j] = w[j]*vol[j];
+        sumTerms
+        (
+            in.dt, D[j], vol[j], v[j], w[j], t0[j], t1[j], t2[j], t3[j], t4[j]
+        );
     }
-    if (kMax - kMin > 1)
+    if (!few)
     {
         return;
     }

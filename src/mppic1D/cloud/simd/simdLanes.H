@@ -132,6 +132,7 @@ using masks = masksOf<W, 8/W>;
 mppic1D_laneBinary(+, lanesOf)
 mppic1D_laneBinary(-, lanesOf)
 mppic1D_laneBinary(*, lanesOf)
+mppic1D_laneBinary(/, lanesOf)
 mppic1D_laneBinary(<, masksOf)
 mppic1D_laneBinary(>, masksOf)
 mppic1D_laneBinary(>=, masksOf)
@@ -273,6 +274,52 @@ template<int W, int P>
 mppic1D_lane void store(scalar* __restrict__ p, const lanesOf<W, P>& x)
 {
     memoryOf<W, P>::store(p, x);
+}
+
+
+//- W radii (floats) from memory as scalars (exact)
+template<int W>
+mppic1D_lane lanesOf<W, 1> loadFloats(const float* __restrict__ p)
+{
+    typedef float floats
+        __attribute__((vector_size(W*sizeof(float)), aligned(sizeof(float))));
+    return
+    {
+        __builtin_convertvector
+        (
+            *reinterpret_cast<const floats*>(p),
+            typename registerOf<W>::value
+        )
+    };
+}
+
+template<>
+mppic1D_lane lanesOf<1, 1> loadFloats<1>(const float* __restrict__ p)
+{
+    return {scalar(p[0])};
+}
+
+
+//- x rounded to single precision (as scalars): of the exact product of
+//  two floats, the float product
+template<int W>
+mppic1D_lane lanesOf<W, 1> roundedToFloat(const lanesOf<W, 1>& x)
+{
+    typedef float floats __attribute__((vector_size(W*sizeof(float))));
+    return
+    {
+        __builtin_convertvector
+        (
+            __builtin_convertvector(x.a, floats),
+            typename registerOf<W>::value
+        )
+    };
+}
+
+template<>
+mppic1D_lane lanesOf<1, 1> roundedToFloat<1>(const lanesOf<1, 1>& x)
+{
+    return {scalar(float(x.a))};
 }
 
 

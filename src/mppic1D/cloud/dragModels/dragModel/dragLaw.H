@@ -90,26 +90,35 @@ struct dragLaw
             return c/(r*r);
         }
 
-        //- D = D_s (f1 + Re^(2/3) f2)
+        // The formulas below are templates over V, a scalar (the drag
+        // models, the scalar loops) or a vector of scalars (GCC's vector
+        // extensions: the vector kernels), inlined: no ABI of a vector
+        // argument or result applies
+        #pragma GCC diagnostic push
+        #pragma GCC diagnostic ignored "-Wpsabi"
+
         //- A per-cell factor (f1, f2) at weight w between the cells k
         //  (lo) and k + 1 (hi) of a parcel's segment, for
         //  dragVoidFraction interpolated (in place of the upwind cell's)
-        mppic1D_dragInline static scalar interpolated
+        template<class V>
+        mppic1D_dragInline static V interpolated
         (
-            const scalar lo,
-            const scalar hi,
-            const scalar w
+            const V& lo,
+            const V& hi,
+            const V& w
         )
         {
-            return (1 - w)*lo + w*hi;
+            return (scalar(1) - w)*lo + w*hi;
         }
 
-        mppic1D_dragInline static scalar rate
+        //- D = D_s (f1 + Re^(2/3) f2)
+        template<class V>
+        mppic1D_dragInline static V rate
         (
-            const scalar Ds,
-            const scalar f1,
-            const scalar f2,
-            const scalar Re23
+            const V& Ds,
+            const V& f1,
+            const V& f2,
+            const V& Re23
         )
         {
             return Ds*(f1 + Re23*f2);
@@ -118,55 +127,74 @@ struct dragLaw
         //- The face-sum terms [A1]-[A6] of a parcel of volume vol,
         //  velocity v and drag D: vol b, vol D b and vol D b v, with
         //  b = 1/(1 + dt D) of [35] (D = 1e20 stays finite)
+        template<class V>
         mppic1D_dragInline static void faceTerms
         (
-            const scalar dt,
-            const scalar D,
-            const scalar vol,
-            const scalar v,
-            scalar& volB,
-            scalar& volDB,
-            scalar& volDBV
+            const V& dt,
+            const V& D,
+            const V& vol,
+            const V& v,
+            V& volB,
+            V& volDB,
+            V& volDBV
         )
         {
-            const scalar b = 1/(1 + dt*D);
-            const scalar Db = D*b;
+            const V b = scalar(1)/(scalar(1) + dt*D);
+            const V Db = D*b;
             volB = vol*b;
             volDB = vol*Db;
             volDBV = volDB*v;
         }
 
+        //- A Newton step z (4 - R z^3)/3 towards R^(-1/3)
+        template<class V>
+        mppic1D_dragInline static V newtonStep(const V& R, const V& z)
+        {
+            return z*((4.0 - R*(z*z*z))*(1.0/3.0));
+        }
+
         //- Re^(2/3) of Re >= +0 (finite) as Re z, z = Re^(-1/3) from the
         //  bits of Re (bits(z) = K - bits(Re)/3, in doubles: exact
-        //  integers below 2^52) and four Newton steps z (4 - Re z^3)/3,
-        //  which take the guess's 3.5% to round-off (2e-16). Re below
-        //  1e-300 takes the z of 1e-300 (its term is below 1e-200 of D_s)
-        mppic1D_dragInline static scalar twoThirdsPower(const scalar Re)
+        //  integers below 2^52) and four Newton steps (newtonStep), which
+        //  take the guess's 3.5% to round-off (2e-16). Re below 1e-300
+        //  takes the z of 1e-300 (its term is below 1e-200 of D_s). V is
+        //  a scalar and U uint64_t, or V a vector of scalars and U one of
+        //  as many uint64_t (GCC's vector extensions: the vector loops):
+        //  the same elementwise operations, so the same bits
+        template<class V, class U>
+        mppic1D_dragInline static V twoThirdsPowerOf(const V& Re)
         {
             const scalar two52 = 4503599627370496.0;
             // Re >= +0: its bits order as its values; below those of
             // 1e-300 they are taken as 1e-300
-            const uint64_t iMin = 0x01a56e1fc2f8f359ULL;
-            uint64_t i;
+            const U iMin = U{} + 0x01a56e1fc2f8f359ULL;
+            U i;
             std::memcpy(&i, &Re, sizeof(i));
             i = i < iMin ? iMin : i;
-            scalar R;
+            V R;
             std::memcpy(&R, &i, sizeof(R));
-            uint64_t nb = (i >> 12) | 0x4330000000000000ULL;
-            scalar n;
+            const U nb = (i >> 12) | 0x4330000000000000ULL;
+            V n;
             std::memcpy(&n, &nb, sizeof(n));
-            n -= two52;
-            const scalar q = (scalar(0x553ef0ff289ddULL) - n*(1.0/3.0)) + two52;
-            uint64_t zb;
+            n = n - two52;
+            const V q = (scalar(0x553ef0ff289ddULL) - n*(1.0/3.0)) + two52;
+            U zb;
             std::memcpy(&zb, &q, sizeof(zb));
             zb = (zb & 0xFFFFFFFFFFFFFULL) << 12;
-            scalar z;
+            V z;
             std::memcpy(&z, &zb, sizeof(z));
-            z = z*((4 - R*(z*z*z))*(1.0/3.0));
-            z = z*((4 - R*(z*z*z))*(1.0/3.0));
-            z = z*((4 - R*(z*z*z))*(1.0/3.0));
-            z = z*((4 - R*(z*z*z))*(1.0/3.0));
+            z = newtonStep(R, z);
+            z = newtonStep(R, z);
+            z = newtonStep(R, z);
+            z = newtonStep(R, z);
             return Re*z;
+        }
+        #pragma GCC diagnostic pop
+
+        //- Re^(2/3) of one parcel (twoThirdsPowerOf)
+        mppic1D_dragInline static scalar twoThirdsPower(const scalar Re)
+        {
+            return twoThirdsPowerOf<scalar, uint64_t>(Re);
         }
 };
 
