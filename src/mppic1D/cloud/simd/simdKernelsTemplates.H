@@ -1210,39 +1210,42 @@ struct laneLaw
 };
 
 
-// D and the six terms of parcels j .. j + Wr - 1 of a chunk in segments
-// kMin, kMin + 1 (Span: both), as provisional and dragSums form them, in
-// one register of Wr lanes, added to the lanes of the lower segment (a0)
-// and the upper one (a1): the operations of locateUniform, lawCells (Few),
-// lawD, sumTerms and segmentLaneSums, in their order
-template
-<
-    int Wr, bool Span, bool PerRadius, bool Reynolds, bool InterpEps,
-    bool OneVolume
->
-mppic1D_lane void laneTerms
+// A register of parcels j .. j + Wr - 1 of a chunk in segments kMin,
+// kMin + 1 (Span: both) up to D: the weight w of x~, whether it lies in
+// the upper segment, v, the factors F1, F2, D_s and Re^(2/3)
+template<int Wr>
+struct laneParcels
+{
+    simd::lanesOf<Wr, 1> w, vv, F1, F2, Ds, Re23;
+    simd::masksOf<Wr, 1> upper;
+};
+
+
+// laneParcels of the register at j, as provisional forms them: the
+// operations of locateUniform, lawCells (Few) and lawD, in their order
+template<int Wr, bool Span, bool PerRadius, bool Reynolds, bool InterpEps>
+mppic1D_lane laneParcels<Wr> laneFront
 (
     const laneLaw& c,
     const label j,
     const scalar* __restrict__ x,
     const scalar* __restrict__ v,
-    const float* __restrict__ r,
-    const scalar* __restrict__ vol,
-    scalar* __restrict__ D,
-    simd::lanesOf<Wr, 1> t[6],
-    simd::masksOf<Wr, 1>& upper
+    const float* __restrict__ r
 )
 {
     typedef simd::lanesOf<Wr, 1> R;
     auto b = [](const scalar y) { return simd::broadcastOf<Wr, 1>::value(y); };
     const R zero = b(0), one = b(1);
+    laneParcels<Wr> p;
 
     // x~ [24], its segment (upper: kMin + 1) and weight [23]
     const R xv = simd::memoryOf<Wr, 1>::load(x + j);
     const R vv = simd::memoryOf<Wr, 1>::load(v + j);
+    p.vv = vv;
     const R y = reflected(advanced(xv, vv, b(c.dt)), b(c.lo), b(c.hi));
     const R s = uniformCoordinate(y, b(c.xc0), b(c.rdx));
-    upper = aboveSegment(s, b(Span ? c.kk0 : GREAT));
+    const auto upper = aboveSegment(s, b(Span ? c.kk0 : GREAT));
+    p.upper = upper;
     R w = s - (Span ? select(upper, b(c.kk0), b(c.km1)) : b(c.km1));
     if (c.loFixed)
     {
@@ -1252,6 +1255,7 @@ mppic1D_lane void laneTerms
     {
         w = select(upper, b(c.wHi), w);
     }
+    p.w = w;
 
     // The factors of the upwind cell e = k + (v > 0) [33], or
     // interpolated; rho_G of the segment's cells, u_G of its face
@@ -1260,27 +1264,24 @@ mppic1D_lane void laneTerms
     const R e1hi = select(upper, b(c.f12), b(c.f11));
     const R e2lo = select(upper, b(c.f21), b(c.f20));
     const R e2hi = select(upper, b(c.f22), b(c.f21));
-    R F1, F2;
     if (InterpEps)
     {
-        F1 = {dragLaw::interpolated(e1lo.a, e1hi.a, w.a)};
+        p.F1 = {dragLaw::interpolated(e1lo.a, e1hi.a, w.a)};
         if (!c.hasF1)
         {
-            F1 = one;
+            p.F1 = one;
         }
-        F2 = {dragLaw::interpolated(e2lo.a, e2hi.a, w.a)};
+        p.F2 = {dragLaw::interpolated(e2lo.a, e2hi.a, w.a)};
     }
     else
     {
-        F1 = select(up, e1hi, e1lo);
-        F2 = select(up, e2hi, e2lo);
+        p.F1 = select(up, e1hi, e1lo);
+        p.F2 = select(up, e2hi, e2lo);
     }
 
-    // D [6] (lawD)
+    // D_s and Re^(2/3) (lawD)
     const R rv = PerRadius || Reynolds ? simd::loadFloats<Wr>(r + j) : b(c.r0);
-    const R Ds =
-        PerRadius ? b(c.c)/simd::roundedToFloat(rv*rv) : b(c.Ds0);
-    R Dv;
+    p.Ds = PerRadius ? b(c.c)/simd::roundedToFloat(rv*rv) : b(c.Ds0);
     if (Reynolds)
     {
         const R rLo = select(upper, b(c.rh1), b(c.rh0));
@@ -1288,12 +1289,31 @@ mppic1D_lane void laneTerms
         const R uG = select(upper, b(c.g1), b(c.g0));
         const R rhoG = {dragLaw::interpolated(rLo.a, rHi.a, w.a)};
         const R Re = b(c.cRe)*rhoG*simd::magLanes(uG - vv)*rv;
-        Dv = {dragLaw::rate(Ds.a, F1.a, F2.a, twoThirdsPowerLanes<Wr>(Re).a)};
+        p.Re23 = twoThirdsPowerLanes<Wr>(Re);
     }
-    else
-    {
-        Dv = Ds*F1;
-    }
+    return p;
+}
+
+
+// D (kept) and the six terms t of the sums of laneParcels p at j (lawD,
+// sumTerms)
+template<int Wr, bool Reynolds, bool OneVolume>
+mppic1D_lane void laneBack
+(
+    const laneLaw& c,
+    const label j,
+    const laneParcels<Wr>& p,
+    const scalar* __restrict__ vol,
+    scalar* __restrict__ D,
+    simd::lanesOf<Wr, 1> t[6]
+)
+{
+    typedef simd::lanesOf<Wr, 1> R;
+    auto b = [](const scalar y) { return simd::broadcastOf<Wr, 1>::value(y); };
+    const R Dv =
+        Reynolds
+      ? R{dragLaw::rate(p.Ds.a, p.F1.a, p.F2.a, p.Re23.a)}
+      : p.Ds*p.F1;
     simd::memoryOf<Wr, 1>::store(D + j, Dv);
 
     // The terms (sumTerms: dragLaw::faceTerms, theta(x~)'s)
@@ -1301,8 +1321,8 @@ mppic1D_lane void laneTerms
     t[0] = vl;
     sumTerms
     (
-        b(c.dt).a, Dv.a, vl.a, vv.a, w.a, t[1].a, t[2].a, t[3].a, t[4].a,
-        t[5].a
+        b(c.dt).a, Dv.a, vl.a, p.vv.a, p.w.a, t[1].a, t[2].a, t[3].a,
+        t[4].a, t[5].a
     );
 }
 
@@ -1355,23 +1375,27 @@ mppic1D_lane void laneSumsLoop
 {
     typedef simd::lanesOf<W, 1> R;
     const label m8 = m - m % 8;
-    auto terms = [&](const label j, R t[6], simd::masksOf<W, 1>& u)
+    auto front = [&](const label j)
     {
-        laneTerms<W, Span, PerRadius, Reynolds, InterpEps, OneVolume>
-        (
-            c, j, x, v, r, vol, D, t, u
-        );
+        return
+            laneFront<W, Span, PerRadius, Reynolds, InterpEps>(c, j, x, v, r);
     };
     for (int h = 0; h < 8; h += W)
     {
         const R zero = simd::broadcastOf<W, 1>::value(0);
         R a0[6] = {zero, zero, zero, zero, zero, zero};
         R a1[6] = {zero, zero, zero, zero, zero, zero};
-        // Two registers of parcels a step (j8, j8 + 8): their chains of
-        // operations are independent, so the processor overlaps them;
-        // then added in the order of the parcels
-        label j8 = 0;
-        for (; j8 + 16 <= m8; j8 += 16)
+
+        // In two stages a register: the front (to Re^(2/3)) of the next
+        // register issued before the back (D, the terms) of this one, so
+        // that their chains of dependent operations (the Newton steps, the
+        // division) overlap in the processor
+        if (m8 == 0)
+        {
+            break;
+        }
+        laneParcels<W> p = front(h);
+        for (label j8 = 0; j8 < m8; j8 += 8)
         {
             if (h == 0)
             {
@@ -1380,33 +1404,34 @@ mppic1D_lane void laneSumsLoop
                 const label n = j8 + fusedParcelKernel::maxChunk;
                 __builtin_prefetch(x + n);
                 __builtin_prefetch(v + n);
-                __builtin_prefetch(x + n + 8);
-                __builtin_prefetch(v + n + 8);
                 __builtin_prefetch(D + n, 1);
-                __builtin_prefetch(D + n + 8, 1);
-                if (PerRadius || Reynolds)
+                if ((PerRadius || Reynolds) && j8 % 16 == 0)
                 {
                     __builtin_prefetch(r + n);
                 }
             }
-            R t0[6], t1[6];
-            simd::masksOf<W, 1> u0, u1;
-            terms(j8 + h, t0, u0);
-            terms(j8 + 8 + h, t1, u1);
-            addLaneTerms<W, Span>(t0, u0, a0, a1);
-            addLaneTerms<W, Span>(t1, u1, a0, a1);
-        }
-        for (; j8 < m8; j8 += 8)
-        {
-            R t0[6];
-            simd::masksOf<W, 1> u0;
-            terms(j8 + h, t0, u0);
-            addLaneTerms<W, Span>(t0, u0, a0, a1);
+            const laneParcels<W> pNext =
+                j8 + 8 < m8 ? front(j8 + 8 + h) : p;
+            R t[6];
+            laneBack<W, Reynolds, OneVolume>(c, j8 + h, p, vol, D, t);
+            addLaneTerms<W, Span>(t, p.upper, a0, a1);
+            p = pNext;
         }
         for (int i = 0; i < 6; ++i)
         {
             simd::memoryOf<W, 1>::store(lanes[0][i] + h, a0[i]);
             simd::memoryOf<W, 1>::store(lanes[1][i] + h, a1[i]);
+        }
+    }
+    if (m8 == 0)
+    {
+        for (int i = 0; i < 6; ++i)
+        {
+            for (int l = 0; l < 8; ++l)
+            {
+                lanes[0][i][l] = 0;
+                lanes[1][i][l] = 0;
+            }
         }
     }
     for (label j = m8; j < m; ++j)
@@ -1418,13 +1443,11 @@ mppic1D_lane void laneSumsLoop
             a0[i].a = lanes[0][i][j - m8];
             a1[i].a = lanes[1][i][j - m8];
         }
+        const laneParcels<1> p =
+            laneFront<1, Span, PerRadius, Reynolds, InterpEps>(c, j, x, v, r);
         S t[6];
-        simd::masksOf<1, 1> u;
-        laneTerms<1, Span, PerRadius, Reynolds, InterpEps, OneVolume>
-        (
-            c, j, x, v, r, vol, D, t, u
-        );
-        addLaneTerms<1, Span>(t, u, a0, a1);
+        laneBack<1, Reynolds, OneVolume>(c, j, p, vol, D, t);
+        addLaneTerms<1, Span>(t, p.upper, a0, a1);
         for (int i = 0; i < 6; ++i)
         {
             lanes[0][i][j - m8] = a0[i].a;
