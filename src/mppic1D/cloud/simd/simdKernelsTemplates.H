@@ -697,129 +697,10 @@ mppic1D_lane scalar lawD
     {
         return Ds*f1;
     }
-    const scalar rhoG = dragLaw::interpolated(rhoLo, rhoHi, w);
+    const scalar rhoG = (1 - w)*rhoLo + w*rhoHi;
     const scalar du = uG - v;
     const scalar Re = law.cRe*rhoG*std::fabs(du)*r;
     return dragLaw::rate(Ds, f1, f2, dragLaw::twoThirdsPower(Re));
-}
-
-
-// The gas state of the drag law [31]-[33] that a parcel of segment k (x~
-// at upper weight w, velocity v) takes: the void-fraction factors of its
-// upwind cell e [33] (or interpolated between the segment's cells:
-// InterpEps), the rho_G of the segment's cells and u_G of its face. The
-// entries of cells kMin .. kMin + 2 (padded: N + 2 of them) and of faces
-// kMin, kMin + 1 (N + 1) are kept, so that in a chunk of segments kMin,
-// kMin + 1 (Few) they are selected, not read
-template<bool Few, bool Reynolds, bool InterpEps>
-struct lawCells
-{
-    const scalar* __restrict__ f1;
-    const scalar* __restrict__ f2;
-    const scalar* __restrict__ rhoG;
-    const scalar* __restrict__ uFace;
-    label kMin;
-    bool hasF1;
-    scalar f10, f11, f12, f20, f21, f22, r0, r1, r2, g0, g1;
-
-    lawCells(const dragLaw& law, const simdKernels::dragInputs& in,
-        const label kMin_, const label N)
-    :
-        f1(law.f1),
-        f2(Reynolds ? law.f2 : law.f1),
-        rhoG(in.rhoG),
-        uFace(in.uFace),
-        kMin(kMin_),
-        hasF1(law.f1)
-    {
-        const label c1 = kMin + 1 < N + 1 ? kMin + 1 : N + 1;
-        const label c2 = kMin + 2 < N + 1 ? kMin + 2 : N + 1;
-        const label u1 = kMin + 1 < N ? kMin + 1 : N;
-        f10 = f1 ? f1[kMin] : 1;
-        f11 = f1 ? f1[c1] : 1;
-        f12 = f1 ? f1[c2] : 1;
-        f20 = Reynolds ? f2[kMin] : 0;
-        f21 = Reynolds ? f2[c1] : 0;
-        f22 = Reynolds ? f2[c2] : 0;
-        r0 = Reynolds ? rhoG[kMin] : 0;
-        r1 = Reynolds ? rhoG[c1] : 0;
-        r2 = Reynolds ? rhoG[c2] : 0;
-        g0 = Reynolds ? uFace[kMin] : 0;
-        g1 = Reynolds ? uFace[u1] : 0;
-    }
-
-    //- F1, F2 (the factors), rLo, rHi (rho_G of the lower and upper
-    //  cell) and uG of a parcel
-    mppic1D_lane void of
-    (
-        const label kj,
-        const scalar vj,
-        const scalar wj,
-        scalar& F1,
-        scalar& F2,
-        scalar& rLo,
-        scalar& rHi,
-        scalar& uG
-    ) const
-    {
-        const label e = vj > 0 ? kj + 1 : kj;
-        const bool hi = kj != kMin;
-        if (InterpEps && Few)
-        {
-            // Selected from registers, then the factor 1 of no f1 (the
-            // interpolated 1 need not be 1): no branch in the loop
-            const scalar F1i =
-                dragLaw::interpolated
-                (
-                    entry<Few>(f1, kj, kMin, f10, f11, f12),
-                    entry<Few>(f1, kj + 1, kMin, f10, f11, f12), wj
-                );
-            F1 = hasF1 ? F1i : 1;
-            F2 =
-                Reynolds
-              ? dragLaw::interpolated
-                (
-                    entry<Few>(f2, kj, kMin, f20, f21, f22),
-                    entry<Few>(f2, kj + 1, kMin, f20, f21, f22), wj
-                )
-              : 0;
-        }
-        else if (InterpEps)
-        {
-            F1 =
-                f1
-              ? dragLaw::interpolated
-                (
-                    entry<Few>(f1, kj, kMin, f10, f11, f12),
-                    entry<Few>(f1, kj + 1, kMin, f10, f11, f12), wj
-                )
-              : 1;
-            F2 =
-                Reynolds
-              ? dragLaw::interpolated
-                (
-                    entry<Few>(f2, kj, kMin, f20, f21, f22),
-                    entry<Few>(f2, kj + 1, kMin, f20, f21, f22), wj
-                )
-              : 0;
-        }
-        else
-        {
-            // (Few: the entries of no f1 are 1)
-            F1 = Few || f1 ? entry<Few>(f1, e, kMin, f10, f11, f12) : 1;
-            F2 = Reynolds ? entry<Few>(f2, e, kMin, f20, f21, f22) : 0;
-        }
-        rLo = !Reynolds ? 0 : Few ? (hi ? r1 : r0) : rhoG[kj];
-        rHi = !Reynolds ? 0 : Few ? (hi ? r2 : r1) : rhoG[kj + 1];
-        uG = !Reynolds ? 0 : Few ? (hi ? g1 : g0) : uFace[kj];
-    }
-};
-
-
-// D_s of the radius all parcels share (or c)
-mppic1D_lane scalar sharedStokesRate(const dragLaw& law, const float* r)
-{
-    return law.perRadius ? dragLaw::stokesRate(law.c, r[0]) : law.c;
 }
 
 
@@ -841,17 +722,64 @@ mppic1D_lane void lawLoop
 )
 {
     const dragLaw law = in.law;
-    const scalar Ds0 = sharedStokesRate(law, r);
-    const lawCells<Few, Reynolds, InterpEps> cells(law, in, kMin, N);
+    const scalar Ds0 =
+        law.perRadius ? dragLaw::stokesRate(law.c, r[0]) : law.c;
+    const scalar* __restrict__ f1 = law.f1;
+    const scalar* __restrict__ f2 = Reynolds ? law.f2 : law.f1;
+    const scalar* __restrict__ rhoG = in.rhoG;
+    const scalar* __restrict__ uFace = in.uFace;
+
+    // The entries of cells kMin .. kMin + 2 (padded: N + 2 of them) and
+    // of faces kMin, kMin + 1 (N + 1)
+    const label c1 = kMin + 1 < N + 1 ? kMin + 1 : N + 1;
+    const label c2 = kMin + 2 < N + 1 ? kMin + 2 : N + 1;
+    const label u1 = kMin + 1 < N ? kMin + 1 : N;
+    const scalar f10 = f1 ? f1[kMin] : 1, f11 = f1 ? f1[c1] : 1;
+    const scalar f12 = f1 ? f1[c2] : 1;
+    const scalar f20 = Reynolds ? f2[kMin] : 0, f21 = Reynolds ? f2[c1] : 0;
+    const scalar f22 = Reynolds ? f2[c2] : 0;
+    const scalar r0 = Reynolds ? rhoG[kMin] : 0, r1 = Reynolds ? rhoG[c1] : 0;
+    const scalar r2 = Reynolds ? rhoG[c2] : 0;
+    const scalar g0 = Reynolds ? uFace[kMin] : 0, g1 = Reynolds ? uFace[u1] : 0;
 
     // The entries of each parcel, then D (two loops: one would not
-    // vectorise where the entries are read)
+    // vectorise)
     const label nMax = fusedParcelKernel::maxChunk;
     scalar F1[nMax], F2[nMax], rLo[nMax], rHi[nMax], uG[nMax];
     #pragma GCC ivdep
     for (label j = 0; j < m; ++j)
     {
-        cells.of(k[j], v[j], w[j], F1[j], F2[j], rLo[j], rHi[j], uG[j]);
+        const label kj = k[j];
+        const label e = v[j] > 0 ? kj + 1 : kj;
+        const bool hi = kj != kMin;
+        if (InterpEps)
+        {
+            const scalar wj = w[j];
+            F1[j] =
+                f1
+              ? dragLaw::interpolated
+                (
+                    entry<Few>(f1, kj, kMin, f10, f11, f12),
+                    entry<Few>(f1, kj + 1, kMin, f10, f11, f12), wj
+                )
+              : 1;
+            F2[j] =
+                Reynolds
+              ? dragLaw::interpolated
+                (
+                    entry<Few>(f2, kj, kMin, f20, f21, f22),
+                    entry<Few>(f2, kj + 1, kMin, f20, f21, f22), wj
+                )
+              : 0;
+        }
+        else
+        {
+            F1[j] = f1 ? entry<Few>(f1, e, kMin, f10, f11, f12) : 1;
+            F2[j] = Reynolds ? entry<Few>(f2, e, kMin, f20, f21, f22) : 0;
+        }
+        rLo[j] = !Reynolds ? 0 : Few ? (hi ? r1 : r0) : rhoG[kj];
+        rHi[j] = !Reynolds ? 0 : Few ? (hi ? r2 : r1) : rhoG[kj + 1];
+        uG[j] = !Reynolds ? 0 : Few ? (hi ? g1 : g0) : uFace[kj];
     }
     #pragma GCC ivdep
     for (label j = 0; j < m; ++j)
@@ -1170,37 +1098,14 @@ mppic1D_lane void sumTerms
 }
 
 
-// Re^(2/3) in a register (dragLaw::twoThirdsPowerOf: the bits of the
-// scalar path)
-template<int Wr>
-mppic1D_lane simd::lanesOf<Wr, 1> twoThirdsPowerLanes
-(
-    const simd::lanesOf<Wr, 1>& Re
-)
-{
-    typedef typename simd::registerOf<Wr>::value V;
-    typedef uint64_t U __attribute__((vector_size(Wr*sizeof(uint64_t))));
-    return {dragLaw::twoThirdsPowerOf<V, U>(Re.a)};
-}
-
-template<>
-mppic1D_lane simd::lanesOf<1, 1> twoThirdsPowerLanes<1>
-(
-    const simd::lanesOf<1, 1>& Re
-)
-{
-    return {dragLaw::twoThirdsPower(Re.a)};
-}
-
-
 // What the sums of a chunk in segments kMin, kMin + 1 take in registers:
-// the column, the drag law, the entries of its cells (lawCells) and the
-// constant weights of the wall segments
+// the column, the drag law (without the Re term), the factors of its cells
+// (as lawLoop selects them) and the constant weights of the wall segments
 struct laneLaw
 {
     scalar lo, hi, xc0, rdx, dt, kk0, km1;
-    scalar c, cRe, Ds0, r0, vol0;
-    scalar f10, f11, f12, f20, f21, f22, rh0, rh1, rh2, g0, g1;
+    scalar c, Ds0, vol0;
+    scalar f10, f11, f12;
     bool hasF1;
 
     // The lower segment's weight fixed (segment 0: 1, N: 0) or the upper's
@@ -1212,18 +1117,18 @@ struct laneLaw
 
 // A register of parcels j .. j + Wr - 1 of a chunk in segments kMin,
 // kMin + 1 (Span: both) up to D: the weight w of x~, whether it lies in
-// the upper segment, v, the factors F1, F2, D_s and Re^(2/3)
+// the upper segment, v, the factor F1 and D_s
 template<int Wr>
 struct laneParcels
 {
-    simd::lanesOf<Wr, 1> w, vv, F1, F2, Ds, Re23;
+    simd::lanesOf<Wr, 1> w, vv, F1, Ds;
     simd::masksOf<Wr, 1> upper;
 };
 
 
 // laneParcels of the register at j, as provisional forms them: the
-// operations of locateUniform, lawCells (Few) and lawD, in their order
-template<int Wr, bool Span, bool PerRadius, bool Reynolds, bool InterpEps>
+// operations of locateUniform, lawLoop (Few) and lawD, in their order
+template<int Wr, bool Span, bool PerRadius, bool InterpEps>
 mppic1D_lane laneParcels<Wr> laneFront
 (
     const laneLaw& c,
@@ -1257,13 +1162,10 @@ mppic1D_lane laneParcels<Wr> laneFront
     }
     p.w = w;
 
-    // The factors of the upwind cell e = k + (v > 0) [33], or
-    // interpolated; rho_G of the segment's cells, u_G of its face
+    // The factor of the upwind cell e = k + (v > 0) [33], or interpolated
     const auto up = vv > zero;
     const R e1lo = select(upper, b(c.f11), b(c.f10));
     const R e1hi = select(upper, b(c.f12), b(c.f11));
-    const R e2lo = select(upper, b(c.f21), b(c.f20));
-    const R e2hi = select(upper, b(c.f22), b(c.f21));
     if (InterpEps)
     {
         p.F1 = {dragLaw::interpolated(e1lo.a, e1hi.a, w.a)};
@@ -1271,25 +1173,21 @@ mppic1D_lane laneParcels<Wr> laneFront
         {
             p.F1 = one;
         }
-        p.F2 = {dragLaw::interpolated(e2lo.a, e2hi.a, w.a)};
     }
     else
     {
         p.F1 = select(up, e1hi, e1lo);
-        p.F2 = select(up, e2hi, e2lo);
     }
 
-    // D_s and Re^(2/3) (lawD)
-    const R rv = PerRadius || Reynolds ? simd::loadFloats<Wr>(r + j) : b(c.r0);
-    p.Ds = PerRadius ? b(c.c)/simd::roundedToFloat(rv*rv) : b(c.Ds0);
-    if (Reynolds)
+    // D_s (lawD: dragLaw::stokesRate, r^2 in single precision)
+    if (PerRadius)
     {
-        const R rLo = select(upper, b(c.rh1), b(c.rh0));
-        const R rHi = select(upper, b(c.rh2), b(c.rh1));
-        const R uG = select(upper, b(c.g1), b(c.g0));
-        const R rhoG = {dragLaw::interpolated(rLo.a, rHi.a, w.a)};
-        const R Re = b(c.cRe)*rhoG*simd::magLanes(uG - vv)*rv;
-        p.Re23 = twoThirdsPowerLanes<Wr>(Re);
+        const R rv = simd::loadFloats<Wr>(r + j);
+        p.Ds = b(c.c)/simd::roundedToFloat(rv*rv);
+    }
+    else
+    {
+        p.Ds = b(c.Ds0);
     }
     return p;
 }
@@ -1297,7 +1195,7 @@ mppic1D_lane laneParcels<Wr> laneFront
 
 // D (kept) and the six terms t of the sums of laneParcels p at j (lawD,
 // sumTerms)
-template<int Wr, bool Reynolds, bool OneVolume>
+template<int Wr, bool OneVolume>
 mppic1D_lane void laneBack
 (
     const laneLaw& c,
@@ -1310,10 +1208,7 @@ mppic1D_lane void laneBack
 {
     typedef simd::lanesOf<Wr, 1> R;
     auto b = [](const scalar y) { return simd::broadcastOf<Wr, 1>::value(y); };
-    const R Dv =
-        Reynolds
-      ? R{dragLaw::rate(p.Ds.a, p.F1.a, p.F2.a, p.Re23.a)}
-      : p.Ds*p.F1;
+    const R Dv = p.Ds*p.F1;
     simd::memoryOf<Wr, 1>::store(D + j, Dv);
 
     // The terms (sumTerms: dragLaw::faceTerms, theta(x~)'s)
@@ -1360,7 +1255,7 @@ mppic1D_lane void addLaneTerms
 // register each (the twelve sums of a register, the constants and the
 // work of a parcel fit the registers of every path); the last m mod 8
 // parcels in lanes 0 .. m mod 8 - 1, one a time
-template<bool Span, bool PerRadius, bool Reynolds, bool InterpEps, bool OneVolume>
+template<bool Span, bool PerRadius, bool InterpEps, bool OneVolume>
 mppic1D_lane void laneSumsLoop
 (
     const laneLaw& c,
@@ -1378,7 +1273,7 @@ mppic1D_lane void laneSumsLoop
     auto front = [&](const label j)
     {
         return
-            laneFront<W, Span, PerRadius, Reynolds, InterpEps>(c, j, x, v, r);
+            laneFront<W, Span, PerRadius, InterpEps>(c, j, x, v, r);
     };
     for (int h = 0; h < 8; h += W)
     {
@@ -1405,7 +1300,7 @@ mppic1D_lane void laneSumsLoop
                 __builtin_prefetch(x + n);
                 __builtin_prefetch(v + n);
                 __builtin_prefetch(D + n, 1);
-                if ((PerRadius || Reynolds) && j8 % 16 == 0)
+                if (PerRadius && j8 % 16 == 0)
                 {
                     __builtin_prefetch(r + n);
                 }
@@ -1413,7 +1308,7 @@ mppic1D_lane void laneSumsLoop
             const laneParcels<W> pNext =
                 j8 + 8 < m8 ? front(j8 + 8 + h) : p;
             R t[6];
-            laneBack<W, Reynolds, OneVolume>(c, j8 + h, p, vol, D, t);
+            laneBack<W, OneVolume>(c, j8 + h, p, vol, D, t);
             addLaneTerms<W, Span>(t, p.upper, a0, a1);
             p = pNext;
         }
@@ -1444,9 +1339,9 @@ mppic1D_lane void laneSumsLoop
             a1[i].a = lanes[1][i][j - m8];
         }
         const laneParcels<1> p =
-            laneFront<1, Span, PerRadius, Reynolds, InterpEps>(c, j, x, v, r);
+            laneFront<1, Span, PerRadius, InterpEps>(c, j, x, v, r);
         S t[6];
-        laneBack<1, Reynolds, OneVolume>(c, j, p, vol, D, t);
+        laneBack<1, OneVolume>(c, j, p, vol, D, t);
         addLaneTerms<1, Span>(t, p.upper, a0, a1);
         for (int i = 0; i < 6; ++i)
         {
@@ -1503,7 +1398,7 @@ mppic1D_lane void provisionalRange
 
 
 // The sums of a chunk in segments kMin, kMin + 1 in registers
-// (laneSumsLoop), for the drag law's form
+// (laneSumsLoop), for a drag law without the Re term
 void laneDragSums
 (
     const simdKernels::column& col,
@@ -1522,7 +1417,6 @@ void laneDragSums
 {
     const dragLaw& law = in.law;
     const label N = col.N;
-    const bool Re = law.f2;
     laneLaw c;
     c.lo = col.lo;
     c.hi = col.hi;
@@ -1532,33 +1426,18 @@ void laneDragSums
     c.kk0 = scalar(kMin);
     c.km1 = scalar(kMin - 1);
     c.c = law.c;
-    c.cRe = law.cRe;
-    c.Ds0 = sharedStokesRate(law, r);
-    c.r0 = r[0];
+    c.Ds0 = law.perRadius ? dragLaw::stokesRate(law.c, r[0]) : law.c;
     c.vol0 = vol[0];
-    c.hasF1 = law.f1;
-    auto entries = [&c](const auto& cells)
-    {
-        c.f10 = cells.f10;
-        c.f11 = cells.f11;
-        c.f12 = cells.f12;
-        c.f20 = cells.f20;
-        c.f21 = cells.f21;
-        c.f22 = cells.f22;
-        c.rh0 = cells.r0;
-        c.rh1 = cells.r1;
-        c.rh2 = cells.r2;
-        c.g0 = cells.g0;
-        c.g1 = cells.g1;
-    };
-    if (Re)
-    {
-        entries(lawCells<true, true, false>(law, in, kMin, N));
-    }
-    else
-    {
-        entries(lawCells<true, false, false>(law, in, kMin, N));
-    }
+
+    // The factors of cells kMin .. kMin + 2 (padded: N + 2 of them), 1
+    // without f1, as lawLoop selects them
+    const scalar* f1 = law.f1;
+    const label c1 = kMin + 1 < N + 1 ? kMin + 1 : N + 1;
+    const label c2 = kMin + 2 < N + 1 ? kMin + 2 : N + 1;
+    c.hasF1 = f1;
+    c.f10 = f1 ? f1[kMin] : 1;
+    c.f11 = f1 ? f1[c1] : 1;
+    c.f12 = f1 ? f1[c2] : 1;
     c.loFixed = kMin == 0 || kMin == N;
     c.wLo = kMin == 0 ? 1 : 0;
     c.hiFixed = kMin + 1 == N;
@@ -1566,38 +1445,36 @@ void laneDragSums
 
     const bool span = kMax > kMin;
     const bool perRadius = law.perRadius && !in.oneRadius;
-    #define callLaneSums(Span, PerRadius, Reynolds, Interp)                  \
+    #define callLaneSums(Span, PerRadius, Interp)                            \
         if (oneVolume)                                                       \
         {                                                                    \
-            laneSumsLoop<Span, PerRadius, Reynolds, Interp, true>            \
+            laneSumsLoop<Span, PerRadius, Interp, true>                      \
             (c, m, x, v, r, vol, D, lanes);                                  \
         }                                                                    \
         else                                                                 \
         {                                                                    \
-            laneSumsLoop<Span, PerRadius, Reynolds, Interp, false>           \
+            laneSumsLoop<Span, PerRadius, Interp, false>                     \
             (c, m, x, v, r, vol, D, lanes);                                  \
         }
-    #define callLaneSumsSpan(PerRadius, Reynolds)                            \
+    #define callLaneSumsSpan(PerRadius)                                      \
         if (span && in.interpolateEps)                                       \
         {                                                                    \
-            callLaneSums(true, PerRadius, Reynolds, true)                    \
+            callLaneSums(true, PerRadius, true)                              \
         }                                                                    \
         else if (span)                                                       \
         {                                                                    \
-            callLaneSums(true, PerRadius, Reynolds, false)                   \
+            callLaneSums(true, PerRadius, false)                             \
         }                                                                    \
         else if (in.interpolateEps)                                          \
         {                                                                    \
-            callLaneSums(false, PerRadius, Reynolds, true)                   \
+            callLaneSums(false, PerRadius, true)                             \
         }                                                                    \
         else                                                                 \
         {                                                                    \
-            callLaneSums(false, PerRadius, Reynolds, false)                  \
+            callLaneSums(false, PerRadius, false)                            \
         }
-    if (Re && perRadius) { callLaneSumsSpan(true, true) }
-    else if (Re) { callLaneSumsSpan(false, true) }
-    else if (perRadius) { callLaneSumsSpan(true, false) }
-    else { callLaneSumsSpan(false, false) }
+    if (perRadius) { callLaneSumsSpan(true) }
+    else { callLaneSumsSpan(false) }
     #undef callLaneSumsSpan
     #undef callLaneSums
 }
@@ -1630,25 +1507,26 @@ void dragSums
     scalar lanes[2][6][8]
 )
 {
-    // Drag and x~ in two neighbouring segments (nearly every chunk of
-    // sorted parcels): the sums in registers. (The Re term takes the
-    // radius per parcel as D_s does: ORourke's law)
-    provisionalRange(col, m, x, v, in.dt, kMin, kMax);
-    const bool few = kMax - kMin <= 1;
-    if
-    (
-        in.drag && few
-     && !(in.law.f2 && !(in.law.perRadius || in.oneRadius))
-    )
+    // Drag without the Re term and x~ in two neighbouring segments (nearly
+    // every chunk of sorted parcels): the sums in registers. (With the Re
+    // term the loops below measured faster: its Newton steps are a long
+    // chain, which they overlap better)
+    if (in.drag && !in.law.f2)
     {
-        laneDragSums
-        (
-            col, m, x, v, r, vol, oneVolume, in, kMin, kMax, D, lanes
-        );
-        return;
+        provisionalRange(col, m, x, v, in.dt, kMin, kMax);
+        if (kMax - kMin <= 1)
+        {
+            laneDragSums
+            (
+                col, m, x, v, r, vol, oneVolume, in, kMin, kMax, D, lanes
+            );
+            return;
+        }
     }
 
     locateProvisional(col, m, x, v, r, in, k, w, D);
+    segmentRange(m, k, kMin, kMax);
+    const bool few = kMax - kMin <= 1;
     scalar* __restrict__ t0 = t[0];
     scalar* __restrict__ t1 = t[1];
     scalar* __restrict__ t2 = t[2];

@@ -90,6 +90,18 @@ struct dragLaw
             return c/(r*r);
         }
 
+        //- D = D_s (f1 + Re^(2/3) f2)
+        mppic1D_dragInline static scalar rate
+        (
+            const scalar Ds,
+            const scalar f1,
+            const scalar f2,
+            const scalar Re23
+        )
+        {
+            return Ds*(f1 + Re23*f2);
+        }
+
         // The formulas below are templates over V, a scalar (the drag
         // models, the scalar loops) or a vector of scalars (GCC's vector
         // extensions: the vector kernels), inlined: no ABI of a vector
@@ -109,19 +121,6 @@ struct dragLaw
         )
         {
             return (scalar(1) - w)*lo + w*hi;
-        }
-
-        //- D = D_s (f1 + Re^(2/3) f2)
-        template<class V>
-        mppic1D_dragInline static V rate
-        (
-            const V& Ds,
-            const V& f1,
-            const V& f2,
-            const V& Re23
-        )
-        {
-            return Ds*(f1 + Re23*f2);
         }
 
         //- The face-sum terms [A1]-[A6] of a parcel of volume vol,
@@ -146,55 +145,39 @@ struct dragLaw
             volDBV = volDB*v;
         }
 
-        //- A Newton step z (4 - R z^3)/3 towards R^(-1/3)
-        template<class V>
-        mppic1D_dragInline static V newtonStep(const V& R, const V& z)
-        {
-            return z*((4.0 - R*(z*z*z))*(1.0/3.0));
-        }
+        #pragma GCC diagnostic pop
 
         //- Re^(2/3) of Re >= +0 (finite) as Re z, z = Re^(-1/3) from the
         //  bits of Re (bits(z) = K - bits(Re)/3, in doubles: exact
-        //  integers below 2^52) and four Newton steps (newtonStep), which
-        //  take the guess's 3.5% to round-off (2e-16). Re below 1e-300
-        //  takes the z of 1e-300 (its term is below 1e-200 of D_s). V is
-        //  a scalar and U uint64_t, or V a vector of scalars and U one of
-        //  as many uint64_t (GCC's vector extensions: the vector loops):
-        //  the same elementwise operations, so the same bits
-        template<class V, class U>
-        mppic1D_dragInline static V twoThirdsPowerOf(const V& Re)
+        //  integers below 2^52) and four Newton steps z (4 - Re z^3)/3,
+        //  which take the guess's 3.5% to round-off (2e-16). Re below
+        //  1e-300 takes the z of 1e-300 (its term is below 1e-200 of D_s)
+        mppic1D_dragInline static scalar twoThirdsPower(const scalar Re)
         {
             const scalar two52 = 4503599627370496.0;
             // Re >= +0: its bits order as its values; below those of
             // 1e-300 they are taken as 1e-300
-            const U iMin = U{} + 0x01a56e1fc2f8f359ULL;
-            U i;
+            const uint64_t iMin = 0x01a56e1fc2f8f359ULL;
+            uint64_t i;
             std::memcpy(&i, &Re, sizeof(i));
             i = i < iMin ? iMin : i;
-            V R;
+            scalar R;
             std::memcpy(&R, &i, sizeof(R));
-            const U nb = (i >> 12) | 0x4330000000000000ULL;
-            V n;
+            uint64_t nb = (i >> 12) | 0x4330000000000000ULL;
+            scalar n;
             std::memcpy(&n, &nb, sizeof(n));
-            n = n - two52;
-            const V q = (scalar(0x553ef0ff289ddULL) - n*(1.0/3.0)) + two52;
-            U zb;
+            n -= two52;
+            const scalar q = (scalar(0x553ef0ff289ddULL) - n*(1.0/3.0)) + two52;
+            uint64_t zb;
             std::memcpy(&zb, &q, sizeof(zb));
             zb = (zb & 0xFFFFFFFFFFFFFULL) << 12;
-            V z;
+            scalar z;
             std::memcpy(&z, &zb, sizeof(z));
-            z = newtonStep(R, z);
-            z = newtonStep(R, z);
-            z = newtonStep(R, z);
-            z = newtonStep(R, z);
+            z = z*((4 - R*(z*z*z))*(1.0/3.0));
+            z = z*((4 - R*(z*z*z))*(1.0/3.0));
+            z = z*((4 - R*(z*z*z))*(1.0/3.0));
+            z = z*((4 - R*(z*z*z))*(1.0/3.0));
             return Re*z;
-        }
-        #pragma GCC diagnostic pop
-
-        //- Re^(2/3) of one parcel (twoThirdsPowerOf)
-        mppic1D_dragInline static scalar twoThirdsPower(const scalar Re)
-        {
-            return twoThirdsPowerOf<scalar, uint64_t>(Re);
         }
 };
 
