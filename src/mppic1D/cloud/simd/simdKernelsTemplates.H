@@ -37,16 +37,16 @@ Description
     what a restart recomputes.
 
     The drag per parcel (the Re^(2/3) term, or radii that vary within a
-    species: parcelCloud's perParcelDrag_): dragSums finds the range of
-    the segments of a chunk's x~ and, for a chunk in one or two segments
-    (nearly all of sorted parcels), locates x~, evaluates D of the drag
-    law (dragLaw.H) and adds the terms of the sums to their lanes in one
-    loop of registers (laneSumsLoop, D kept); other chunks take
-    provisional (x~ located and D evaluated per parcel) and the terms per
-    parcel. moveDragged moves the chunk with the kept D. Those are loops
-    that the compiler vectorises: the table entries of a chunk in one or
-    two segments are selected from registers, the others read one by
-    one. The operations are those of parcelCloud's two passes in their
+    species: parcelCloud's perParcelDrag_): without the Re term,
+    dragSums finds the range of the segments of a chunk's x~ and, for a
+    chunk in one or two segments (nearly all of sorted parcels), locates
+    x~, evaluates D of the drag law (dragLaw.H) and adds the terms of the
+    sums to their lanes in one loop of registers (laneSumsLoop, D kept);
+    with it, and for other chunks, provisional locates x~ and evaluates D
+    per parcel, and dragSums forms the terms and their lanes. moveDragged
+    moves the chunk with the kept D. Those are loops that the compiler
+    vectorises: the table entries of a chunk in one or two segments are
+    selected from registers, the others read one by one. The operations are those of parcelCloud's two passes in their
     order, but for Re^(2/3) (dragLaw::twoThirdsPower); elementwise, so
     every path gives the same bits.
 
@@ -1480,14 +1480,13 @@ void laneDragSums
 }
 
 
-// The sums of the drag per parcel (parcelCloud::draggedSums): the range of
-// the segments of x~; for a chunk in segments kMin, kMin + 1 (nearly
+// The sums of the drag per parcel (parcelCloud::draggedSums): without the
+// Re term, for a chunk whose x~ lie in segments kMin, kMin + 1 (nearly
 // every chunk of sorted parcels) D of the drag law and the sums in
 // registers (laneDragSums); otherwise x~ located (locateProvisional), D as
 // provisional forms it and the terms of the sums per parcel (sumTerms: the
 // face sums [A1]-[A6], theta(x~)'s [40]), for a chunk in segments kMin,
-// kMin + 1 (without drag) per segment lanes of vol, of the terms, one
-// segment a loop
+// kMin + 1 per segment lanes of vol, of the terms, one segment a loop
 void dragSums
 (
     const simdKernels::column& col,
