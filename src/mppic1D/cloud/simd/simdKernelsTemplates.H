@@ -37,17 +37,25 @@ Description
     what a restart recomputes.
 
     The drag per parcel (the Re^(2/3) term, or radii that vary within a
-    species: parcelCloud's perParcelDrag_): provisional locates the x~
-    of a chunk and evaluates D of the drag law (dragLaw.H) per parcel,
-    dragSums forms the terms of the sums and their lanes,
-    moveDragged moves the chunk with it, each in loops that the compiler
+    species: parcelCloud's perParcelDrag_): without the Re term,
+    dragSums finds the range of the segments of a chunk's x~ and, for a
+    chunk in one or two segments (nearly all of sorted parcels), locates
+    x~, evaluates D of the drag law (dragLaw.H) and adds the terms of the
+    sums to their lanes in one loop of registers (laneSumsLoop, D kept);
+    with it, and for other chunks, provisional locates x~ and evaluates D
+    per parcel, and dragSums forms the terms and their lanes. moveDragged
+    moves the chunk with the kept D. Those are loops that the compiler
     vectorises: the table entries of a chunk in one or two segments are
-    selected from registers, the others read one by one. The operations
-    are those of parcelCloud's two passes in their order, but for
-    Re^(2/3) (dragLaw::twoThirdsPower); elementwise, so every path gives
-    the same bits.
+    selected from registers, the others read one by one. The operations are those of parcelCloud's two passes in their
+    order, but for Re^(2/3) (dragLaw::twoThirdsPower); elementwise, so
+    every path gives the same bits.
 
 \*---------------------------------------------------------------------------*/
+
+// The formulas of dragLaw.H over this unit's vector registers are inlined:
+// no ABI of a vector argument or result applies (GCC warns at the end of
+// the unit, where the instruction set is popped)
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace
 {
@@ -839,7 +847,10 @@ mppic1D_lane void prefetchNext(const T* p, const label j0, const label n)
 }
 
 
-void provisional
+// Segment and weight of x~ [24] of m parcels (reflected at the walls, as
+// parcelCloud::provisionalChunk), in blocks, each asking for a block of
+// the next chunk's x, v (and radii and D where formed)
+mppic1D_lane void locateProvisional
 (
     const simdKernels::column& col,
     const label m,
@@ -852,8 +863,6 @@ void provisional
     scalar* __restrict__ D
 )
 {
-    // Located in blocks, each asking for a block of the next chunk's x, v
-    // (and radii and D where formed)
     const label block = 32;
     for (label j0 = 0; j0 < m; j0 += block)
     {
@@ -867,6 +876,35 @@ void provisional
         }
         locateUniform<true>(n, x + j0, v + j0, col, in.dt, k + j0, w + j0);
     }
+}
+
+
+// call(PerRadius, Reynolds) of the drag inputs: D_s per parcel,
+// or once where the parcels share a radius; the Re term or not
+#define mppic1D_dragForms(in, call)                                          \
+    {                                                                        \
+        const bool perRadius_ = (in).law.perRadius && !(in).oneRadius;       \
+        if ((in).law.f2 && perRadius_) { call(true, true); }                 \
+        else if ((in).law.f2) { call(false, true); }                         \
+        else if (perRadius_) { call(true, false); }                          \
+        else { call(false, false); }                                         \
+    }
+
+
+void provisional
+(
+    const simdKernels::column& col,
+    const label m,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const float* __restrict__ r,
+    const simdKernels::dragInputs& in,
+    label* __restrict__ k,
+    scalar* __restrict__ w,
+    scalar* __restrict__ D
+)
+{
+    locateProvisional(col, m, x, v, r, in, k, w, D);
     if (!in.drag || m == 0)
     {
         return;
@@ -874,14 +912,7 @@ void provisional
 
     #define callProvisionalLoop(PerRadius, Re)                                \
         provisionalLoop<PerRadius, Re>(m, v, r, col, in, k, w, D)
-
-    // D_s per parcel, or once where the parcels share a radius
-    const bool perRadius = in.law.perRadius && !in.oneRadius;
-    if (in.law.f2 && perRadius) callProvisionalLoop(true, true);
-    else if (in.law.f2) callProvisionalLoop(false, true);
-    else if (perRadius) callProvisionalLoop(true, false);
-    else callProvisionalLoop(false, false);
-
+    mppic1D_dragForms(in, callProvisionalLoop)
     #undef callProvisionalLoop
 }
 
@@ -1043,40 +1074,486 @@ mppic1D_lane void segmentLaneSums
 }
 
 
-// The sums of the drag per parcel (parcelCloud::draggedSums): the terms
-// of dragLaw::faceTerms per parcel (vectorised), and for a chunk in
-// segments kMin, kMin + 1 (the chunk's range) per segment lanes of vol, of
-// the terms and of theta(x~)'s (1 - w) vol and w vol, one segment a loop
-// (six sums of eight lanes each: in the registers of any path)
+// The face-sum terms of dragLaw::faceTerms and theta(x~)'s [40] (1 - w)
+// vol and w vol of a parcel of D, volume vol, velocity v, weight w (V: a
+// scalar, or a register of them)
+template<class V>
+mppic1D_lane void sumTerms
+(
+    const V& dt,
+    const V& D,
+    const V& vol,
+    const V& v,
+    const V& w,
+    V& t0,
+    V& t1,
+    V& t2,
+    V& t3,
+    V& t4
+)
+{
+    dragLaw::faceTerms(dt, D, vol, v, t0, t1, t2);
+    t3 = (scalar(1) - w)*vol;
+    t4 = w*vol;
+}
+
+
+// What the sums of a chunk in segments kMin, kMin + 1 take in registers:
+// the column, the drag law (without the Re term), the factors of its cells
+// (as lawLoop selects them) and the constant weights of the wall segments
+struct laneLaw
+{
+    scalar lo, hi, xc0, rdx, dt, kk0, km1;
+    scalar c, Ds0, vol0;
+    scalar f10, f11, f12;
+    bool hasF1;
+
+    // The lower segment's weight fixed (segment 0: 1, N: 0) or the upper's
+    // (segment N: 0)
+    bool loFixed, hiFixed;
+    scalar wLo, wHi;
+};
+
+
+// A register of parcels j .. j + Wr - 1 of a chunk in segments kMin,
+// kMin + 1 (Span: both) up to D: the weight w of x~, whether it lies in
+// the upper segment, v, the factor F1 and D_s
+template<int Wr>
+struct laneParcels
+{
+    simd::lanesOf<Wr, 1> w, vv, F1, Ds;
+    simd::masksOf<Wr, 1> upper;
+};
+
+
+// laneParcels of the register at j, as provisional forms them: the
+// operations of locateUniform, lawLoop (Few) and lawD, in their order
+template<int Wr, bool Span, bool PerRadius, bool InterpEps>
+mppic1D_lane laneParcels<Wr> laneFront
+(
+    const laneLaw& c,
+    const label j,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const float* __restrict__ r
+)
+{
+    typedef simd::lanesOf<Wr, 1> R;
+    auto b = [](const scalar y) { return simd::broadcastOf<Wr, 1>::value(y); };
+    const R zero = b(0), one = b(1);
+    laneParcels<Wr> p;
+
+    // x~ [24], its segment (upper: kMin + 1) and weight [23]
+    const R xv = simd::memoryOf<Wr, 1>::load(x + j);
+    const R vv = simd::memoryOf<Wr, 1>::load(v + j);
+    p.vv = vv;
+    const R y = reflected(advanced(xv, vv, b(c.dt)), b(c.lo), b(c.hi));
+    const R s = uniformCoordinate(y, b(c.xc0), b(c.rdx));
+    const auto upper = aboveSegment(s, b(Span ? c.kk0 : GREAT));
+    p.upper = upper;
+    R w = s - (Span ? select(upper, b(c.kk0), b(c.km1)) : b(c.km1));
+    if (c.loFixed)
+    {
+        w = select(upper, w, b(c.wLo));
+    }
+    if (Span && c.hiFixed)
+    {
+        w = select(upper, b(c.wHi), w);
+    }
+    p.w = w;
+
+    // The factor of the upwind cell e = k + (v > 0) [33], or interpolated
+    const auto up = vv > zero;
+    const R e1lo = select(upper, b(c.f11), b(c.f10));
+    const R e1hi = select(upper, b(c.f12), b(c.f11));
+    if (InterpEps)
+    {
+        p.F1 = {dragLaw::interpolated(e1lo.a, e1hi.a, w.a)};
+        if (!c.hasF1)
+        {
+            p.F1 = one;
+        }
+    }
+    else
+    {
+        p.F1 = select(up, e1hi, e1lo);
+    }
+
+    // D_s (lawD: dragLaw::stokesRate, r^2 in single precision)
+    if (PerRadius)
+    {
+        const R rv = simd::loadFloats<Wr>(r + j);
+        p.Ds = b(c.c)/simd::roundedToFloat(rv*rv);
+    }
+    else
+    {
+        p.Ds = b(c.Ds0);
+    }
+    return p;
+}
+
+
+// D (kept) and the six terms t of the sums of laneParcels p at j (lawD,
+// sumTerms)
+template<int Wr, bool OneVolume>
+mppic1D_lane void laneBack
+(
+    const laneLaw& c,
+    const label j,
+    const laneParcels<Wr>& p,
+    const scalar* __restrict__ vol,
+    scalar* __restrict__ D,
+    simd::lanesOf<Wr, 1> t[6]
+)
+{
+    typedef simd::lanesOf<Wr, 1> R;
+    auto b = [](const scalar y) { return simd::broadcastOf<Wr, 1>::value(y); };
+    const R Dv = p.Ds*p.F1;
+    simd::memoryOf<Wr, 1>::store(D + j, Dv);
+
+    // The terms (sumTerms: dragLaw::faceTerms, theta(x~)'s)
+    const R vl = OneVolume ? b(c.vol0) : simd::memoryOf<Wr, 1>::load(vol + j);
+    t[0] = vl;
+    sumTerms
+    (
+        b(c.dt).a, Dv.a, vl.a, p.vv.a, p.w.a, t[1].a, t[2].a, t[3].a,
+        t[4].a, t[5].a
+    );
+}
+
+
+// The terms t of a register added to the lanes of the lower segment (a0)
+// and the upper one (a1), as segmentLaneSums adds them
+template<int Wr, bool Span>
+mppic1D_lane void addLaneTerms
+(
+    const simd::lanesOf<Wr, 1> t[6],
+    const simd::masksOf<Wr, 1>& upper,
+    simd::lanesOf<Wr, 1> a0[6],
+    simd::lanesOf<Wr, 1> a1[6]
+)
+{
+    const simd::lanesOf<Wr, 1> zero = simd::broadcastOf<Wr, 1>::value(0);
+    for (int i = 0; i < 6; ++i)
+    {
+        if (Span)
+        {
+            a0[i] = a0[i] + select(upper, zero, t[i]);
+            a1[i] = a1[i] + select(upper, t[i], zero);
+        }
+        else
+        {
+            a0[i] = a0[i] + t[i];
+        }
+    }
+}
+
+
+// The sums of a chunk whose x~ lie in segments kMin, kMin + 1 (Span: both)
+// in registers: per segment lanes of vol and the five terms of dragSums
+// (lane l: parcels j = l mod 8), D kept. Eight lanes in passes of one
+// register each (the twelve sums of a register, the constants and the
+// work of a parcel fit the registers of every path); the last m mod 8
+// parcels in lanes 0 .. m mod 8 - 1, one a time
+template<bool Span, bool PerRadius, bool InterpEps, bool OneVolume>
+mppic1D_lane void laneSumsLoop
+(
+    const laneLaw& c,
+    const label m,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const float* __restrict__ r,
+    const scalar* __restrict__ vol,
+    scalar* __restrict__ D,
+    scalar lanes[2][6][8]
+)
+{
+    typedef simd::lanesOf<W, 1> R;
+    const label m8 = m - m % 8;
+    auto front = [&](const label j)
+    {
+        return
+            laneFront<W, Span, PerRadius, InterpEps>(c, j, x, v, r);
+    };
+    for (int h = 0; h < 8; h += W)
+    {
+        const R zero = simd::broadcastOf<W, 1>::value(0);
+        R a0[6] = {zero, zero, zero, zero, zero, zero};
+        R a1[6] = {zero, zero, zero, zero, zero, zero};
+
+        // In two stages a register: the front (to Re^(2/3)) of the next
+        // register issued before the back (D, the terms) of this one, so
+        // that their chains of dependent operations (the Newton steps, the
+        // division) overlap in the processor
+        if (m8 == 0)
+        {
+            break;
+        }
+        laneParcels<W> p = front(h);
+        for (label j8 = 0; j8 < m8; j8 += 8)
+        {
+            if (h == 0)
+            {
+                // The next chunk's parcels asked for from memory (D for
+                // writing), a cache line of each a step
+                const label n = j8 + fusedParcelKernel::maxChunk;
+                __builtin_prefetch(x + n);
+                __builtin_prefetch(v + n);
+                __builtin_prefetch(D + n, 1);
+                if (PerRadius && j8 % 16 == 0)
+                {
+                    __builtin_prefetch(r + n);
+                }
+            }
+            const laneParcels<W> pNext =
+                j8 + 8 < m8 ? front(j8 + 8 + h) : p;
+            R t[6];
+            laneBack<W, OneVolume>(c, j8 + h, p, vol, D, t);
+            addLaneTerms<W, Span>(t, p.upper, a0, a1);
+            p = pNext;
+        }
+        for (int i = 0; i < 6; ++i)
+        {
+            simd::memoryOf<W, 1>::store(lanes[0][i] + h, a0[i]);
+            simd::memoryOf<W, 1>::store(lanes[1][i] + h, a1[i]);
+        }
+    }
+    if (m8 == 0)
+    {
+        for (int i = 0; i < 6; ++i)
+        {
+            for (int l = 0; l < 8; ++l)
+            {
+                lanes[0][i][l] = 0;
+                lanes[1][i][l] = 0;
+            }
+        }
+    }
+    for (label j = m8; j < m; ++j)
+    {
+        typedef simd::lanesOf<1, 1> S;
+        S a0[6], a1[6];
+        for (int i = 0; i < 6; ++i)
+        {
+            a0[i].a = lanes[0][i][j - m8];
+            a1[i].a = lanes[1][i][j - m8];
+        }
+        const laneParcels<1> p =
+            laneFront<1, Span, PerRadius, InterpEps>(c, j, x, v, r);
+        S t[6];
+        laneBack<1, OneVolume>(c, j, p, vol, D, t);
+        addLaneTerms<1, Span>(t, p.upper, a0, a1);
+        for (int i = 0; i < 6; ++i)
+        {
+            lanes[0][i][j - m8] = a0[i].a;
+            lanes[1][i][j - m8] = a1[i].a;
+        }
+    }
+}
+
+
+// The range kMin .. kMax of the segments of the x~ of m parcels, from the
+// range of their coordinates s (uniformSegment is monotonic in s)
+mppic1D_lane void provisionalRange
+(
+    const simdKernels::column& col,
+    const label m,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const scalar dt,
+    label& kMin,
+    label& kMax
+)
+{
+    typedef simd::lanesOf<W, 1> R;
+    auto b = [](const scalar y) { return simd::broadcastOf<W, 1>::value(y); };
+    const R lo = b(col.lo), hi = b(col.hi), xc0 = b(col.xc0), rdx = b(col.rdx);
+    const R dtL = b(dt);
+    R sMin = b(GREAT), sMax = b(-GREAT);
+    label j = 0;
+    for (; j + W <= m; j += W)
+    {
+        const R xv = simd::memoryOf<W, 1>::load(x + j);
+        const R vv = simd::memoryOf<W, 1>::load(v + j);
+        const R s =
+            uniformCoordinate(reflected(advanced(xv, vv, dtL), lo, hi), xc0, rdx);
+        sMin = simd::minLanes(sMin, s);
+        sMax = simd::maxLanes(sMax, s);
+    }
+    scalar s0 = simd::registerMin<W>(sMin), s1 = simd::registerMax<W>(sMax);
+    for (; j < m; ++j)
+    {
+        const scalar s =
+            uniformCoordinate
+            (
+                reflected(advanced(x[j], v[j], dt), col.lo, col.hi), col.xc0,
+                col.rdx
+            );
+        s0 = s < s0 ? s : s0;
+        s1 = s > s1 ? s : s1;
+    }
+    kMin = uniformSegment(s0, col.N);
+    kMax = uniformSegment(s1, col.N);
+}
+
+
+// The sums of a chunk in segments kMin, kMin + 1 in registers
+// (laneSumsLoop), for a drag law without the Re term
+void laneDragSums
+(
+    const simdKernels::column& col,
+    const label m,
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ v,
+    const float* __restrict__ r,
+    const scalar* __restrict__ vol,
+    const bool oneVolume,
+    const simdKernels::dragInputs& in,
+    const label kMin,
+    const label kMax,
+    scalar* __restrict__ D,
+    scalar lanes[2][6][8]
+)
+{
+    const dragLaw& law = in.law;
+    const label N = col.N;
+    laneLaw c;
+    c.lo = col.lo;
+    c.hi = col.hi;
+    c.xc0 = col.xc0;
+    c.rdx = col.rdx;
+    c.dt = in.dt;
+    c.kk0 = scalar(kMin);
+    c.km1 = scalar(kMin - 1);
+    c.c = law.c;
+    c.Ds0 = law.perRadius ? dragLaw::stokesRate(law.c, r[0]) : law.c;
+    c.vol0 = vol[0];
+
+    // The factors of cells kMin .. kMin + 2 (padded: N + 2 of them), 1
+    // without f1, as lawLoop selects them
+    const scalar* f1 = law.f1;
+    const label c1 = kMin + 1 < N + 1 ? kMin + 1 : N + 1;
+    const label c2 = kMin + 2 < N + 1 ? kMin + 2 : N + 1;
+    c.hasF1 = f1;
+    c.f10 = f1 ? f1[kMin] : 1;
+    c.f11 = f1 ? f1[c1] : 1;
+    c.f12 = f1 ? f1[c2] : 1;
+    c.loFixed = kMin == 0 || kMin == N;
+    c.wLo = kMin == 0 ? 1 : 0;
+    c.hiFixed = kMin + 1 == N;
+    c.wHi = 0;
+
+    const bool span = kMax > kMin;
+    const bool perRadius = law.perRadius && !in.oneRadius;
+    #define callLaneSums(Span, PerRadius, Interp)                            \
+        if (oneVolume)                                                       \
+        {                                                                    \
+            laneSumsLoop<Span, PerRadius, Interp, true>                      \
+            (c, m, x, v, r, vol, D, lanes);                                  \
+        }                                                                    \
+        else                                                                 \
+        {                                                                    \
+            laneSumsLoop<Span, PerRadius, Interp, false>                     \
+            (c, m, x, v, r, vol, D, lanes);                                  \
+        }
+    #define callLaneSumsSpan(PerRadius)                                      \
+        if (span && in.interpolateEps)                                       \
+        {                                                                    \
+            callLaneSums(true, PerRadius, true)                              \
+        }                                                                    \
+        else if (span)                                                       \
+        {                                                                    \
+            callLaneSums(true, PerRadius, false)                             \
+        }                                                                    \
+        else if (in.interpolateEps)                                          \
+        {                                                                    \
+            callLaneSums(false, PerRadius, true)                             \
+        }                                                                    \
+        else                                                                 \
+        {                                                                    \
+            callLaneSums(false, PerRadius, false)                            \
+        }
+    if (perRadius) { callLaneSumsSpan(true) }
+    else { callLaneSumsSpan(false) }
+    #undef callLaneSumsSpan
+    #undef callLaneSums
+}
+
+
+// The sums of the drag per parcel (parcelCloud::draggedSums): without the
+// Re term, for a chunk whose x~ lie in segments kMin, kMin + 1 (nearly
+// every chunk of sorted parcels) D of the drag law and the sums in
+// registers (laneDragSums); otherwise x~ located (locateProvisional), D as
+// provisional forms it and the terms of the sums per parcel (sumTerms: the
+// face sums [A1]-[A6], theta(x~)'s [40]), for a chunk in segments kMin,
+// kMin + 1 per segment lanes of vol, of the terms, one segment a loop
 void dragSums
 (
+    const simdKernels::column& col,
     const label m,
-    const label* __restrict__ k,
-    const scalar* __restrict__ w,
+    const scalar* __restrict__ x,
     const scalar* __restrict__ v,
-    const scalar* __restrict__ D,
+    const float* __restrict__ r,
     const scalar* __restrict__ vol,
-    const scalar dt,
+    const bool oneVolume,
+    const simdKernels::dragInputs& in,
+    label* __restrict__ k,
+    scalar* __restrict__ w,
+    scalar* __restrict__ D,
     label& kMin,
     label& kMax,
     scalar t[5][fusedParcelKernel::maxChunk],
     scalar lanes[2][6][8]
 )
 {
+    // Drag without the Re term and x~ in two neighbouring segments (nearly
+    // every chunk of sorted parcels): the sums in registers. (With the Re
+    // term the loops below measured faster: its Newton steps are a long
+    // chain, which they overlap better)
+    if (in.drag && !in.law.f2)
+    {
+        provisionalRange(col, m, x, v, in.dt, kMin, kMax);
+        if (kMax - kMin <= 1)
+        {
+            laneDragSums
+            (
+                col, m, x, v, r, vol, oneVolume, in, kMin, kMax, D, lanes
+            );
+            return;
+        }
+    }
+
+    locateProvisional(col, m, x, v, r, in, k, w, D);
     segmentRange(m, k, kMin, kMax);
+    const bool few = kMax - kMin <= 1;
     scalar* __restrict__ t0 = t[0];
     scalar* __restrict__ t1 = t[1];
     scalar* __restrict__ t2 = t[2];
     scalar* __restrict__ t3 = t[3];
     scalar* __restrict__ t4 = t[4];
+    if (in.drag)
+    {
+        #define callProvisionalLoop(PerRadius, Re)                            \
+            provisionalLoop<PerRadius, Re>(m, v, r, col, in, k, w, D)
+        mppic1D_dragForms(in, callProvisionalLoop)
+        #undef callProvisionalLoop
+    }
+    else
+    {
+        for (label j = 0; j < m; ++j)
+        {
+            D[j] = 0;
+        }
+    }
     #pragma GCC ivdep
     for (label j = 0; j < m; ++j)
     {
-        dragLaw::faceTerms(dt, D[j], vol[j], v[j], t0[j], t1[j], t2[j]);
-        t3[j] = (1 - w[j])*vol[j];
-        t4[j] = w[j]*vol[j];
+        sumTerms
+        (
+            in.dt, D[j], vol[j], v[j], w[j], t0[j], t1[j], t2[j], t3[j], t4[j]
+        );
     }
-    if (kMax - kMin > 1)
+    if (!few)
     {
         return;
     }

@@ -91,19 +91,6 @@ struct dragLaw
         }
 
         //- D = D_s (f1 + Re^(2/3) f2)
-        //- A per-cell factor (f1, f2) at weight w between the cells k
-        //  (lo) and k + 1 (hi) of a parcel's segment, for
-        //  dragVoidFraction interpolated (in place of the upwind cell's)
-        mppic1D_dragInline static scalar interpolated
-        (
-            const scalar lo,
-            const scalar hi,
-            const scalar w
-        )
-        {
-            return (1 - w)*lo + w*hi;
-        }
-
         mppic1D_dragInline static scalar rate
         (
             const scalar Ds,
@@ -115,26 +102,50 @@ struct dragLaw
             return Ds*(f1 + Re23*f2);
         }
 
+        // The formulas below are templates over V, a scalar (the drag
+        // models, the scalar loops) or a vector of scalars (GCC's vector
+        // extensions: the vector kernels), inlined: no ABI of a vector
+        // argument or result applies
+        #pragma GCC diagnostic push
+        #pragma GCC diagnostic ignored "-Wpsabi"
+
+        //- A per-cell factor (f1, f2) at weight w between the cells k
+        //  (lo) and k + 1 (hi) of a parcel's segment, for
+        //  dragVoidFraction interpolated (in place of the upwind cell's)
+        template<class V>
+        mppic1D_dragInline static V interpolated
+        (
+            const V& lo,
+            const V& hi,
+            const V& w
+        )
+        {
+            return (scalar(1) - w)*lo + w*hi;
+        }
+
         //- The face-sum terms [A1]-[A6] of a parcel of volume vol,
         //  velocity v and drag D: vol b, vol D b and vol D b v, with
         //  b = 1/(1 + dt D) of [35] (D = 1e20 stays finite)
+        template<class V>
         mppic1D_dragInline static void faceTerms
         (
-            const scalar dt,
-            const scalar D,
-            const scalar vol,
-            const scalar v,
-            scalar& volB,
-            scalar& volDB,
-            scalar& volDBV
+            const V& dt,
+            const V& D,
+            const V& vol,
+            const V& v,
+            V& volB,
+            V& volDB,
+            V& volDBV
         )
         {
-            const scalar b = 1/(1 + dt*D);
-            const scalar Db = D*b;
+            const V b = scalar(1)/(scalar(1) + dt*D);
+            const V Db = D*b;
             volB = vol*b;
             volDB = vol*Db;
             volDBV = volDB*v;
         }
+
+        #pragma GCC diagnostic pop
 
         //- Re^(2/3) of Re >= +0 (finite) as Re z, z = Re^(-1/3) from the
         //  bits of Re (bits(z) = K - bits(Re)/3, in doubles: exact
