@@ -298,6 +298,20 @@ private:
                 scalar* D
             ) const;
 
+            //- Segment of x~ [24] and hat weight of m parcels in the
+            //  vector kernels, without the drag: the passes after
+            //  draggedSums, which take the D_p it kept (parcelD_)
+            void locateKept
+            (
+                const fusedParcelKernel& kernel,
+                const label m,
+                const scalar* x,
+                const scalar* v,
+                const scalar dt,
+                label* k,
+                scalar* w
+            ) const;
+
             //- Parcel sums at the provisional positions
             void twoPassSums
             (

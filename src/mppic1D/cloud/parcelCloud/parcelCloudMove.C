@@ -182,12 +182,6 @@ void Foam::mppic1D::parcelCloud::draggedMove
         forcing.uGas.cdata(), dt, restitution_, drag_->active()
     };
 
-    // The segment of x~ again, as the sums had it (the drag: not formed)
-    const simdKernels::dragInputs locate
-    {
-        dragLaw{false, 0, false, nullptr, nullptr, 0}, false, nullptr,
-        nullptr, dt, false, false
-    };
     const scalar* D = parcelD_.cdata();
 
     padTheta_ = 0;
@@ -205,11 +199,7 @@ void Foam::mppic1D::parcelCloud::draggedMove
     {
         // Segment of x~, and the D of draggedSums
         const label m = min(label(chunkSize), n - p0);
-        kernels.provisional
-        (
-            kernel.uniform(), m, x + p0, v + p0, nullptr, locate, seg, w,
-            nullptr
-        );
+        locateKept(kernel, m, x + p0, v + p0, dt, seg, w);
         label kNewRange[2];
         kernels.moveDragged
         (

@@ -418,6 +418,30 @@ void Foam::mppic1D::parcelCloud::completeSums
 }
 
 
+void Foam::mppic1D::parcelCloud::locateKept
+(
+    const fusedParcelKernel& kernel,
+    const label m,
+    const scalar* x,
+    const scalar* v,
+    const scalar dt,
+    label* k,
+    scalar* w
+) const
+{
+    // The segment of x~ again, as the sums had it (the drag: not formed)
+    const simdKernels::dragInputs locate
+    {
+        dragLaw{false, 0, false, nullptr, nullptr, 0}, false, nullptr,
+        nullptr, dt, false, false
+    };
+    simdKernels::active().provisional
+    (
+        kernel.uniform(), m, x, v, nullptr, locate, k, w, nullptr
+    );
+}
+
+
 void Foam::mppic1D::parcelCloud::formWeightSums
 (
     const columnGas& gas,
@@ -428,6 +452,7 @@ void Foam::mppic1D::parcelCloud::formWeightSums
 {
     // doc/scheme.md section 5.2.2: a pass of its own over the parcels at
     // x~, with the segment, weight and D_p as the other sums have them
+    // (the drag per parcel's kept D_p, else formed again)
     const label N = column_.nCells();
     const label n = parcels_.size();
     const scalarField& x = parcels_.x();
@@ -444,16 +469,28 @@ void Foam::mppic1D::parcelCloud::formWeightSums
     scalar* sHi = sums.volumeHi.data();
     scalar* sBLo = sums.volumeBLo.data();
     scalar* sBHi = sums.volumeBHi.data();
-    scalar vol[chunkSize], w[chunkSize], D[chunkSize];
+    const bool kept = perParcelDrag_ && drag;
+    const fusedParcelKernel kernel(column_);
+    scalar vol[chunkSize], w[chunkSize], Dformed[chunkSize];
     float r[chunkSize];
     label seg[chunkSize];
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
         const label m = min(label(chunkSize), n - p0);
-        provisionalChunk
-        (
-            gas, m, &x[p0], &v[p0], parcels_.radii(p0, m, r), dt, seg, w, D
-        );
+        const scalar* D = Dformed;
+        if (kept)
+        {
+            locateKept(kernel, m, &x[p0], &v[p0], dt, seg, w);
+            D = parcelD_.cdata() + p0;
+        }
+        else
+        {
+            provisionalChunk
+            (
+                gas, m, &x[p0], &v[p0], parcels_.radii(p0, m, r), dt, seg, w,
+                Dformed
+            );
+        }
         parcelVolumes(p0, m, vol);
         for (label j = 0; j < m; ++j)
         {

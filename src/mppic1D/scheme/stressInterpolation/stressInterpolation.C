@@ -194,11 +194,10 @@ void Foam::mppic1D::stressInterpolation::faceShares
     List<FixedList<scalar, 3>>& shareB
 ) const
 {
-    // filtered: the segment's weights times its sums; conservative: those
-    // blended with the sums of each parcel's own weights
-    // (parcelForcing::faceWeights)
-    // by the dilute share s_k. A share beyond face 1 or N-1 goes to that
-    // face
+    // The filtered weights times the segment's sums, blended by the dilute
+    // share s_k with the sums of each parcel's own weights
+    // (parcelForcing::faceWeights). A share beyond face 1 or N-1 goes to
+    // that face
     shareV.setSize(N + 1);
     shareB.setSize(N + 1);
     for (label k = 0; k <= N; ++k)
@@ -206,7 +205,6 @@ void Foam::mppic1D::stressInterpolation::faceShares
         shareV[k] = Zero;
         shareB[k] = Zero;
     }
-    const bool perParcelWeights = method_ == method::conservative;
     const scalarField& volume = sums.volume;
     const scalarField& volumeB = sums.volumeB;
     for (label k = 1; k < N; ++k)
@@ -219,19 +217,16 @@ void Foam::mppic1D::stressInterpolation::faceShares
             sV[o] = w3[o]*volume[k];
             sB[o] = w3[o]*volumeB[k];
         }
-        if (perParcelWeights)
+        // The dilute share s_k of the position-dependent weights
+        const scalar sk = diluteShare(max(theta[k - 1], theta[k]));
+        const scalar vLo = sums.volumeLo[k], vHi = sums.volumeHi[k];
+        const scalar bLo = sums.volumeBLo[k], bHi = sums.volumeBHi[k];
+        const scalar pV[3] = {vLo, volume[k] - vLo - vHi, vHi};
+        const scalar pB[3] = {bLo, volumeB[k] - bLo - bHi, bHi};
+        for (label o = 0; o < 3; ++o)
         {
-            // The dilute share s_k of the position-dependent weights
-            const scalar sk = diluteShare(max(theta[k - 1], theta[k]));
-            const scalar vLo = sums.volumeLo[k], vHi = sums.volumeHi[k];
-            const scalar bLo = sums.volumeBLo[k], bHi = sums.volumeBHi[k];
-            const scalar pV[3] = {vLo, volume[k] - vLo - vHi, vHi};
-            const scalar pB[3] = {bLo, volumeB[k] - bLo - bHi, bHi};
-            for (label o = 0; o < 3; ++o)
-            {
-                sV[o] = sk*pV[o] + (1 - sk)*sV[o];
-                sB[o] = sk*pB[o] + (1 - sk)*sB[o];
-            }
+            sV[o] = sk*pV[o] + (1 - sk)*sV[o];
+            sB[o] = sk*pB[o] + (1 - sk)*sB[o];
         }
         for (label o = -1; o <= 1; ++o)
         {

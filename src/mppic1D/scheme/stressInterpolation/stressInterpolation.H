@@ -182,8 +182,8 @@ public:
                /(diluteRange_[1] - diluteRange_[0]);
         }
 
-        //- Per segment k (1 .. N-1, 0 and N left 0) and face k+o
-        //  (o = -1, 0, 1 at index o + 1), from the parcel sums: the
+        //- conservative: per segment k (1 .. N-1, 0 and N left 0) and face
+        //  k+o (o = -1, 0, 1 at index o + 1), from the parcel sums: the
         //  particle volume of the segment that feels face k+o's stress
         //  acceleration (shareV) and its drag-weighted part sum vol b
         //  (shareB), folded onto face 1
