@@ -7,7 +7,10 @@ cell's [33].
   byte-identical to the scalar two passes (fusedParcelPass false): without
   the Re term every path evaluates the same elementwise operations;
 - the default stays the paper's: dragVoidFraction upwind written out
-  gives files byte-identical to a case without the keyword;
+  gives files byte-identical to a case without the keyword; with
+  stressInterpolation conservative the default is interpolated (files
+  byte-identical to the keyword written out), and without a solids stress
+  it is upwind (the fused pass);
 - problem 8 to 60 s: every parcel below 1e-4 m/s, the lone parcels above
   the bed included (no stray allowed: stability.max_speed), the wall-cell
   theta within 0.5% and the theta = 0.35 level within one cell of the
@@ -88,6 +91,33 @@ def default_unchanged():
           "%d written files differ from the case without the keyword" % len(d))
 
 
+def default_follows_coupling():
+    """The default goes with the coupling: interpolated with
+    stressInterpolation conservative (doc/scheme.md 5.2.2), upwind without
+    a solids stress whatever the coupling (it couples nothing there); the
+    log names the choice."""
+    cons = {"stressInterpolation": "conservative"}
+    a = five_seconds("consNoKeyword", cons)
+    b = five_seconds("consInterpolated", dict(cons, **INTERP))
+    d = same_tree(a, b)
+    with open(os.path.join(a, "log.mppicDenseFoam")) as f:
+        logged = "dragVoidFraction interpolated" in f.read()
+    check("dragEps.conservativeDefault", not d and logged,
+          "(stressInterpolation conservative alone: %d written files differ "
+          "from the case with dragVoidFraction interpolated; log names it: "
+          "%s)" % (len(d), logged))
+    spec = stability.base_spec(name="noStress", endTime=1, writeInterval=1,
+                               stress={"type": "none"}, cloud=cons)
+    case = stability.make_case(spec, root=ROOT)
+    rc, out, _ = stability.run_solver(case)
+    with open(os.path.join(case, "log.mppicDenseFoam")) as f:
+        log = f.read()
+    check("dragEps.noStressUpwind",
+          rc == 0 and "Parcel pass: fused (one pass" in log,
+          "(exit %d; without a solids stress the conservative coupling's "
+          "default drag void fraction is upwind: the fused pass)" % rc)
+
+
 def bed():
     spec = stability.base_spec(name="problem8", cloud=INTERP,
                                checks=[stability.static_bed,
@@ -102,5 +132,6 @@ if __name__ == "__main__":
     shutil.rmtree(ROOT, ignore_errors=True)
     paths()
     default_unchanged()
+    default_follows_coupling()
     bed()
     testlib.finish()

@@ -85,6 +85,9 @@ CASES = [
 
 def prepare(name, edits, end, write=None, fused=True):
     case = testlib.copy_case("granularSedimentation", name)
+    # the upwind void fraction: the drag is per parcel for the case's own
+    # reason only (the default's interpolated one: test_dragVoidFraction)
+    testlib.paper_coupling(case)
     ctrl = os.path.join(case, "system", "controlDict")
     set_entries(ctrl, {"endTime": end, "writeInterval": write or end})
     testlib.remove_entries(ctrl, "functions")

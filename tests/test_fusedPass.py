@@ -40,6 +40,7 @@ END = 1.0
 
 def prepare(tutorial, name, fused, edit=None):
     case = testlib.copy_case(tutorial, name)
+    testlib.paper_coupling(case)
     set_entries(os.path.join(case, "system", "controlDict"),
                 {"endTime": END, "writeInterval": END})
     if edit:
@@ -77,7 +78,7 @@ def sparse_stress(case):
     stress acceleration)."""
     cp = os.path.join(case, "constant", "cloudProperties")
     set_entries(cp, {"solidsStress/Ps": 500})
-    add_entries(cp, {"stressInterpolation": "sparse"})
+    set_entries(cp, {"stressInterpolation": "sparse"})
 
 
 def dense(case, factor=100):
@@ -154,6 +155,7 @@ def reason(sizes, expect):
     """The tertiary mixture runs a few steps; its log says why the drag is
     per parcel."""
     case = testlib.copy_case("tertiarySettling", "tertiary_" + sizes)
+    testlib.paper_coupling(case)
     testlib.set_selectors(os.path.join(case, "constant", "cloudProperties"),
                           {"sizes": sizes})
     set_entries(os.path.join(case, "system", "controlDict"),

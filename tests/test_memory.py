@@ -41,6 +41,7 @@ def peak_rss(case, log):
 def prepare(name, n, sets):
     """Granular sedimentation with n parcels in the given sets."""
     case = testlib.copy_case("granularSedimentation", name)
+    testlib.paper_coupling(case)
     ctrl = os.path.join(case, "system", "controlDict")
     with open(ctrl) as f:
         text = f.read()

@@ -329,6 +329,7 @@ def test_dense():
     path sums theta in lanes; a restart recomputes theta from the parcels
     by thetaRunSum, which must give the same bits."""
     full = setup("restartDense", 2, 1)
+    testlib.paper_coupling(full)    # the fused pass, its lanes
     testlib.set_entries(os.path.join(full, "constant", "cloudProperties"),
                         {"injection/slug/nParcels": 50000,
                          "injection/slug/nParticle": 477.46})

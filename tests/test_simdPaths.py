@@ -13,7 +13,12 @@ run writes (fields, parcels, sampled lines) must be the same bytes:
 - binary separation with 100 times the parcels (two species, chunks of
   several species and segments),
 - the dispersed slug in two sets of different nParticle (nParticle per
-  parcel: the run sums of differing volumes).
+  parcel: the run sums of differing volumes),
+- granular sedimentation with 100 times the parcels and
+  stressInterpolation conservative (the interpolated drag void fraction:
+  the per-parcel drag kernels and the coupling's weight sums).
+The first two state the paper's coupling (stressInterpolation face), which
+takes the fused pass.
 
 A path this processor cannot run is not counted: the solver refuses it
 (FatalError naming MPPIC_SIMD) and the test prints a SKIP line saying so.
@@ -83,12 +88,27 @@ def two_sets(cp):
         f.write(text)
 
 
+def paper(edit):
+    """edit, in the paper's coupling (stressInterpolation face): the drag
+    per species and cell, the fused pass and its kernels."""
+    def edited(cp):
+        edit(cp)
+        testlib.add_entries(cp, {"stressInterpolation": "face"})
+    return edited
+
+
 CASES = [
     ("granularSedimentation", "granular", 0.4,
-     lambda cp: scale(cp, 100, ["47746"])),
+     paper(lambda cp: scale(cp, 100, ["47746"]))),
     ("binarySeparation", "binary", 0.2,
-     lambda cp: scale(cp, 100, ["47760", "5970"])),
+     paper(lambda cp: scale(cp, 100, ["47760", "5970"]))),
     ("dispersedSlug", "slugSets", 0.4, two_sets),
+    # the conservative coupling (with its default, the interpolated drag
+    # void fraction): the per-parcel drag kernels and the weight sums
+    ("granularSedimentation", "granularConservative", 0.4,
+     lambda cp: (scale(cp, 100, ["47746"]),
+                 testlib.add_entries(cp, {"stressInterpolation":
+                                          "conservative"}))),
 ]
 
 

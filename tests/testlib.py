@@ -42,6 +42,16 @@ def copy_case(tutorial, name=None):
     return dst
 
 
+def paper_coupling(case):
+    """State the paper's stress coupling in the case's cloudProperties
+    (stressInterpolation face, whose default dragVoidFraction is upwind):
+    the drag per species and cell, hence the fused pass, for the tests of
+    that pass and its kernels; the default coupling (conservative with the
+    interpolated drag void fraction) takes the per-parcel drag kernels."""
+    add_entries(os.path.join(case, "constant", "cloudProperties"),
+                {"stressInterpolation": "face"})
+
+
 def run(case, *cmd, log=None, check_rc=True):
     """Run an OpenFOAM application in a case; return (rc, output)."""
     env = dict(os.environ, PWD=os.path.abspath(case))

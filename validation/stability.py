@@ -308,7 +308,12 @@ boundary
     inj = {}
     for i, s in enumerate(spec["injection"]):
         inj["set%d" % i] = s
+    # The paper's coupling stated (stressInterpolation face, whose default
+    # is dragVoidFraction upwind), so that a row without a coupling of its
+    # own is the paper's scheme whatever the solver's default; the default
+    # coupling has rows of its own (CONSERVATIVE)
     cloud = {"cloudName": "particles", "rho": spec["rho"],
+             "stressInterpolation": "face",
              "species": {k: {"radius": r} for k, r in spec["species"].items()},
              "drag": spec["drag"], "solidsStress": spec["stress"],
              "injection": inj}

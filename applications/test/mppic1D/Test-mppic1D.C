@@ -131,12 +131,15 @@ static const char* airGas =
     "mu 2e-2;\n";
 
 
-//- A dense slug with drag and solids stress, over the top half
+//- A dense slug with drag and solids stress, over the top half, in the
+//  paper's scheme (the identities of testIdentities are its [28], [34],
+//  [36] and [41]-[42] with the face force and the upwind void fraction)
 static string denseCloud(const word& drag, const label nParcels)
 {
     return
         "rho 1000;\n"
         "sortInterval 0;\n"    // parcel order fixed: v^n and v^{n+1} pair up
+        "stressInterpolation face;\n"
         "species { particles { radius 1e-3; } }\n"
         "drag { type " + drag + "; ReynoldsTerm false; }\n"
         "solidsStress { type HarrisCrighton; Ps 5; alphaPacked 0.7; }\n"

@@ -32,13 +32,14 @@ Description
 
 bool Foam::mppic1D::parcelCloud::readDragVoidFraction
 (
-    const dictionary& cloudDict
+    const dictionary& cloudDict,
+    const word& byDefault
 )
 {
     // upwind: the paper's [33], the void fraction of the cell the parcel
     // moves into; interpolated: between the two cells of its segment with
     // the hat weights of x~ (doc/scheme.md 3.2)
-    const word v = cloudDict.getOrDefault<word>("dragVoidFraction", "upwind");
+    const word v = cloudDict.getOrDefault<word>("dragVoidFraction", byDefault);
     if (v != "upwind" && v != "interpolated")
     {
         FatalIOErrorInFunction(cloudDict)
@@ -59,7 +60,8 @@ Foam::mppic1D::parcelCloud::parcelCloud
     const dictionary& cloudDict,
     const dictionary& gasDict,
     const columnEnds& ends,
-    const scalar gx
+    const scalar gx,
+    const word& dragVoidFractionDefault
 )
 :
     column_(column),
@@ -84,12 +86,18 @@ Foam::mppic1D::parcelCloud::parcelCloud
     (
         cloudDict.getOrDefault<Switch>("fusedParcelPass", true)
     ),
-    interpolatedEps_(readDragVoidFraction(cloudDict)),
     gx_(gx),
     species_(particleSpecies::readAll(cloudDict)),
     drag_(dragModel::New(cloudDict.subDict("drag"), gasDict, rhoS_)),
     stress_(solidsStressModel::New(cloudDict.subDict("solidsStress"))),
     damping_(dampingModel::New(cloudDict)),
+    interpolatedEps_
+    (
+        readDragVoidFraction
+        (
+            cloudDict, stress_->active() ? dragVoidFractionDefault : "upwind"
+        )
+    ),
     parcels_(species_.size()),
     theta_(column.nCells(), Zero),
     maxParcelSpeed_(GREAT),

@@ -136,14 +136,6 @@ private:
         //- fusedParcelPass as asked for in cloudProperties
         const bool fusedRequested_;
 
-        //- dragVoidFraction of cloudDict (FatalIOError on another value)
-        static bool readDragVoidFraction(const dictionary& cloudDict);
-
-        //- dragVoidFraction interpolated: the drag's void-fraction factors
-        //  at x~ interpolated between the cells of its segment (hat
-        //  weights) in place of the upwind cell's [33]
-        const bool interpolatedEps_;
-
         //- Gravity along the column axis (signed, negative down) [m/s2]
         const scalar gx_;
 
@@ -154,6 +146,20 @@ private:
         autoPtr<dragModel> drag_;
         autoPtr<solidsStressModel> stress_;
         autoPtr<dampingModel> damping_;
+
+        //- dragVoidFraction of cloudDict (FatalIOError on another value);
+        //  without a solids stress the default is upwind whatever the
+        //  coupling asks (it couples nothing)
+        static bool readDragVoidFraction
+        (
+            const dictionary& cloudDict,
+            const word& byDefault
+        );
+
+        //- dragVoidFraction interpolated: the drag's void-fraction factors
+        //  at x~ interpolated between the cells of its segment (hat
+        //  weights) in place of the upwind cell's [33]
+        const bool interpolatedEps_;
 
         //- The parcels
         parcelArrays parcels_;
@@ -422,7 +428,8 @@ public:
             const dictionary& cloudDict,
             const dictionary& gasDict,
             const columnEnds& ends,
-            const scalar gx
+            const scalar gx,
+            const word& dragVoidFractionDefault
         );
 
         parcelCloud(const parcelCloud&) = delete;
@@ -445,6 +452,9 @@ public:
             const dampingModel& damping() const { return damping_(); }
             const parcelArrays& parcels() const { return parcels_; }
             const scalarField& theta() const { return theta_; }
+
+            //- dragVoidFraction interpolated (else upwind, the paper's [33])
+            bool interpolatedEps() const { return interpolatedEps_; }
             scalar maxParcelSpeed() const { return maxParcelSpeed_; }
             scalar chunksMoved() const { return chunksMoved_; }
             scalar chunksInLanes() const { return chunksInLanes_; }

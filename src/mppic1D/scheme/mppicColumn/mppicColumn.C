@@ -160,6 +160,17 @@ void Foam::mppic1D::mppicColumn::initialise()
     Info<< endl;
 
     cloud_.logParcelPass();
+    if (cloud_.stress().active())
+    {
+        const bool paper =
+            stressInterpolation_.type() == stressInterpolation::method::face
+         && !cloud_.interpolatedEps();
+        Info<< "Stress coupling: stressInterpolation "
+            << stressInterpolation::methodNames[stressInterpolation_.type()]
+            << ", dragVoidFraction "
+            << (cloud_.interpolatedEps() ? "interpolated" : "upwind")
+            << (paper ? " (the paper's scheme)" : "") << nl;
+    }
 }
 
 
@@ -264,11 +275,12 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
         )
     ),
     gas_(column_, constantDict(mesh, "gasProperties")),
+    stressInterpolation_(cloudDict_),
     cloud_
     (
-        column_, cloudDict_, gas_.dict(), gas_.ends(), axialGravity(column_)
+        column_, cloudDict_, gas_.dict(), gas_.ends(), axialGravity(column_),
+        stressInterpolation_.dragVoidFractionDefault()
     ),
-    stressInterpolation_(cloudDict_),
     grid_(column_, cloudDict_),
     fields_(column_, cloud_),
     restarted_(false)

@@ -152,11 +152,12 @@ class mppicColumn
         //- The gas on the grid
         columnGas gas_;
 
+        //- How the solids-stress force reaches the parcels (before the
+        //  cloud: it gives the default of dragVoidFraction)
+        const stressInterpolation stressInterpolation_;
+
         //- The particles
         parcelCloud cloud_;
-
-        //- How the solids-stress force reaches the parcels
-        const stressInterpolation stressInterpolation_;
 
         //- The grid system and its solve
         gridSystem grid_;

@@ -129,13 +129,22 @@ public:
 
     // Constructors
 
-        //- Read stressInterpolation (default face) of constant/cloudProperties
+        //- Read stressInterpolation (default face) of
+        //  constant/cloudProperties
         explicit stressInterpolation(const dictionary& cloudDict);
 
 
     // Member Functions
 
         method type() const { return method_; }
+
+        //- The default of dragVoidFraction that goes with the method:
+        //  interpolated with conservative (doc/scheme.md 5.2.2), upwind,
+        //  the paper's [33], with the others
+        word dragVoidFractionDefault() const
+        {
+            return method_ == method::conservative ? "interpolated" : "upwind";
+        }
 
         //- True when the stress acceleration varies within the segments
         //  (a stress model, and sparse or linear)
