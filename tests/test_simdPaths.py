@@ -13,7 +13,11 @@ run writes (fields, parcels, sampled lines) must be the same bytes:
 - binary separation with 100 times the parcels (two species, chunks of
   several species and segments),
 - the dispersed slug in two sets of different nParticle (nParticle per
-  parcel: the run sums of differing volumes).
+  parcel: the run sums of differing volumes);
+- granular sedimentation with 100 times the parcels, stressInterpolation
+  conservative and dragVoidFraction interpolated (the drag per parcel:
+  the sums, those of the weights among them, in lanes), and the same
+  with the Re^(2/3) term (the sums per parcel).
 
 A path this processor cannot run is not counted: the solver refuses it
 (FatalError naming MPPIC_SIMD) and the test prints a SKIP line saying so.
@@ -25,7 +29,7 @@ import os
 import re
 
 import testlib
-from testlib import check, set_entry
+from testlib import add_entries, check, set_entry
 
 PATHS = ["avx512", "avx2", "sse2", "neon"]
 
@@ -83,12 +87,25 @@ def two_sets(cp):
         f.write(text)
 
 
+def conservative(cp, reynolds):
+    """100 times the parcels, the conservative coupling with the drag per
+    parcel (dragVoidFraction interpolated), with the Re term or not."""
+    scale(cp, 100, ["47746"])
+    add_entries(cp, {"stressInterpolation": "conservative",
+                     "dragVoidFraction": "interpolated"})
+    set_entry(cp, "drag/ReynoldsTerm", "true" if reynolds else "false")
+
+
 CASES = [
     ("granularSedimentation", "granular", 0.4,
      lambda cp: scale(cp, 100, ["47746"])),
     ("binarySeparation", "binary", 0.2,
      lambda cp: scale(cp, 100, ["47760", "5970"])),
     ("dispersedSlug", "slugSets", 0.4, two_sets),
+    ("granularSedimentation", "granularCons", 0.4,
+     lambda cp: conservative(cp, False)),
+    ("granularSedimentation", "granularConsRe", 0.4,
+     lambda cp: conservative(cp, True)),
 ]
 
 

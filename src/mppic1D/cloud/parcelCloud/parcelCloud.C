@@ -409,7 +409,9 @@ void Foam::mppic1D::parcelCloud::formSums
 (
     const columnGas& gas,
     const scalar dt,
-    parcelSums& sums
+    parcelSums& sums,
+    const bool weights,
+    const scalar beta
 )
 {
     // eps^n padded with a ghost at each end, which repeats the wall cell:
@@ -433,11 +435,17 @@ void Foam::mppic1D::parcelCloud::formSums
     }
     else if (perParcelDrag_)
     {
-        draggedSums(gas, dt, sums);
+        // The weight sums in the lanes of the others
+        draggedSums(gas, dt, weights, beta, sums);
+        return;
     }
     else
     {
         twoPassSums(gas, dt, sums);
+    }
+    if (weights)
+    {
+        formWeightSums(gas, dt, beta, sums);
     }
 }
 

@@ -351,13 +351,34 @@ private:
             ) const;
 
             //- twoPassSums in the vector kernels (perParcelDrag_): the
-            //  face sums in lanes, each parcel's D kept for the move
+            //  face sums in lanes, each parcel's D kept for the move; with
+            //  weights those of formWeightSums too, in the same lanes
             void draggedSums
             (
                 const columnGas& gas,
                 const scalar dt,
+                const bool weights,
+                const scalar beta,
                 parcelSums& sums
             );
+
+            //- The sums of stressInterpolation conservative by a pass of
+            //  their own (the fused pass, the two passes): vol_p and
+            //  vol_p b_p times each parcel's weights on its segment's
+            //  lower and upper neighbouring face (narrow hat share beta;
+            //  section 5.2.2)
+            void formWeightSums
+            (
+                const columnGas& gas,
+                const scalar dt,
+                const scalar beta,
+                parcelSums& sums
+            ) const;
+
+            //- The sums of formWeightSums sized and zero, and the end
+            //  faces' zeroed and all summed over the processors after them
+            void startWeightSums(parcelSums& sums) const;
+            void completeWeightSums(parcelSums& sums) const;
 
             //- twoPassMove in the vector kernels (perParcelDrag_), with the
             //  D of draggedSums
@@ -510,25 +531,19 @@ public:
             void prepareStep(const scalar dt);
 
             //- Drag at n [6], [33] and the parcel sums at x~ [24], [40],
-            //  [A1]-[A6], with the gas state at n
+            //  [A1]-[A6], with the gas state at n; with weights
+            //  (stressInterpolation conservative) also the sums of vol_p
+            //  and vol_p b_p times each parcel's weights on its segment's
+            //  lower and upper neighbouring face (narrow hat share beta;
+            //  section 5.2.2), over all processors
             void formSums
             (
                 const columnGas& gas,
                 const scalar dt,
-                parcelSums& sums
+                parcelSums& sums,
+                const bool weights,
+                const scalar beta
             );
-
-            //- After formSums, for stressInterpolation conservative: the
-            //  sums of vol_p and vol_p b_p times each parcel's weights on
-            //  its segment's lower and upper neighbouring face (narrow
-            //  hat share beta; section 5.2.2), over all processors
-            void formWeightSums
-            (
-                const columnGas& gas,
-                const scalar dt,
-                const scalar beta,
-                parcelSums& sums
-            ) const;
 
             //- Parcel update [35], [19] with the grid solve's forcing,
             //  theta^{n+1}, and the collision damping where there is one

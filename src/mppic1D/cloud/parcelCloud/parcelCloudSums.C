@@ -238,6 +238,8 @@ void Foam::mppic1D::parcelCloud::draggedSums
 (
     const columnGas& gas,
     const scalar dt,
+    const bool weights,
+    const scalar beta,
     parcelSums& sums
 )
 {
@@ -250,11 +252,25 @@ void Foam::mppic1D::parcelCloud::draggedSums
     scalarField& sB = sums.volumeB;
     scalarField& sDB = sums.volumeDB;
     scalarField& sDBV = volumeDBV_;
-    scalarField* face[4] = {&sVol, &sB, &sDB, &sDBV};
     padTheta_ = 0;
-    for (scalarField* f : face)
+    if (weights)
     {
-        *f = 0;
+        startWeightSums(sums);
+    }
+
+    // The sums of the terms of simdKernels::dragSums in their order: the
+    // four face sums, theta(x~) [40] below and above, and the weights'
+    // four
+    scalarField* face[8] =
+    {
+        &sVol, &sB, &sDB, &sDBV, &sums.volumeLo, &sums.volumeHi,
+        &sums.volumeBLo, &sums.volumeBHi
+    };
+    const label nT =
+        weights ? simdKernels::nWeightedTerms : simdKernels::nTerms;
+    for (label i = 0; i < 4; ++i)
+    {
+        *face[i] = 0;
     }
     parcelD_.setSize(n);
     scalar* D = parcelD_.data();
@@ -263,12 +279,13 @@ void Foam::mppic1D::parcelCloud::draggedSums
     // twoPassSums sums them: a chunk in two neighbouring segments adds its
     // lanes' totals, others parcel by parcel
     label seg[chunkSize];
-    scalar w[chunkSize], vol[chunkSize], t[5][chunkSize];
-    scalar lanes[2][6][8];
+    scalar w[chunkSize], vol[chunkSize];
+    scalar t[simdKernels::nWeightedTerms - 1][chunkSize];
+    scalar lanes[2][simdKernels::nWeightedTerms][8];
     float r[chunkSize];
     scalar* pad = padTheta_.data();
     label kRun = 0;
-    scalar run[6] = {0, 0, 0, 0, 0, 0};
+    scalar run[simdKernels::nWeightedTerms] = {};
     auto close = [&]()
     {
         for (label i = 0; i < 4; ++i)
@@ -277,16 +294,20 @@ void Foam::mppic1D::parcelCloud::draggedSums
         }
         pad[kRun] += run[4];
         pad[kRun + 1] += run[5];
-        std::fill(run, run + 6, scalar(0));
+        for (label i = simdKernels::nTerms; i < nT; ++i)
+        {
+            (*face[i - 2])[kRun] += run[i];
+        }
+        std::fill(run, run + nT, scalar(0));
     };
-    auto add = [&](const label k, const scalar term[6])
+    auto add = [&](const label k, const scalar term[])
     {
         if (k != kRun)
         {
             close();
             kRun = k;
         }
-        for (label i = 0; i < 6; ++i)
+        for (label i = 0; i < nT; ++i)
         {
             run[i] += term[i];
         }
@@ -298,6 +319,7 @@ void Foam::mppic1D::parcelCloud::draggedSums
     }
 
     const simdKernels::dragInputs in = kernelDrag(gas, dt);
+    const simdKernels::weightInputs weighted{weights, beta};
     const fusedParcelKernel kernel(column_);
 
     for (label p0 = 0; p0 < n; p0 += chunkSize)
@@ -312,14 +334,15 @@ void Foam::mppic1D::parcelCloud::draggedSums
         kernels.dragSums
         (
             kernel.uniform(), m, x + p0, v + p0, parcels_.radii(p0, m, r),
-            vol, oneVolume, in, seg, w, D + p0, kMin, kMax, t, lanes
+            vol, oneVolume, in, weighted, seg, w, D + p0, kMin, kMax, t,
+            lanes
         );
         if (kMax - kMin <= 1)
         {
             for (label h = 0; h <= kMax - kMin; ++h)
             {
-                scalar total[6];
-                for (label i = 0; i < 6; ++i)
+                scalar total[simdKernels::nWeightedTerms];
+                for (label i = 0; i < nT; ++i)
                 {
                     total[i] = laneTotal(lanes[h][i]);
                 }
@@ -330,8 +353,12 @@ void Foam::mppic1D::parcelCloud::draggedSums
         {
             for (label j = 0; j < m; ++j)
             {
-                const scalar term[6] =
-                    {vol[j], t[0][j], t[1][j], t[2][j], t[3][j], t[4][j]};
+                scalar term[simdKernels::nWeightedTerms];
+                term[0] = vol[j];
+                for (label i = 1; i < nT; ++i)
+                {
+                    term[i] = t[i - 1][j];
+                }
                 add(seg[j], term);
             }
         }
@@ -339,6 +366,10 @@ void Foam::mppic1D::parcelCloud::draggedSums
     close();
 
     completeSums(dt, sums);
+    if (weights)
+    {
+        completeWeightSums(sums);
+    }
 }
 
 
@@ -442,6 +473,41 @@ void Foam::mppic1D::parcelCloud::locateKept
 }
 
 
+void Foam::mppic1D::parcelCloud::startWeightSums(parcelSums& sums) const
+{
+    const label N = column_.nCells();
+    for
+    (
+        scalarField* s
+      : {&sums.volumeLo, &sums.volumeHi, &sums.volumeBLo, &sums.volumeBHi}
+    )
+    {
+        s->setSize(N + 1);
+        *s = 0;
+    }
+}
+
+
+void Foam::mppic1D::parcelCloud::completeWeightSums(parcelSums& sums) const
+{
+    // The half cells' parcels are left out, as of [A1]-[A6]
+    const label N = column_.nCells();
+    for
+    (
+        scalarField* s
+      : {&sums.volumeLo, &sums.volumeHi, &sums.volumeBLo, &sums.volumeBHi}
+    )
+    {
+        (*s)[0] = 0;
+        (*s)[N] = 0;
+        if (Pstream::parRun())
+        {
+            sumOverProcessors(*s);
+        }
+    }
+}
+
+
 void Foam::mppic1D::parcelCloud::formWeightSums
 (
     const columnGas& gas,
@@ -452,51 +518,30 @@ void Foam::mppic1D::parcelCloud::formWeightSums
 {
     // doc/scheme.md section 5.2.2: a pass of its own over the parcels at
     // x~, with the segment, weight and D_p as the other sums have them
-    // (the drag per parcel's kept D_p, else formed again)
-    const label N = column_.nCells();
+    // (formed again)
     const label n = parcels_.size();
     const scalarField& x = parcels_.x();
     const scalarField& v = parcels_.v();
     const bool drag = drag_->active();
-    scalarField* f[4] =
-        {&sums.volumeLo, &sums.volumeHi, &sums.volumeBLo, &sums.volumeBHi};
-    for (scalarField* s : f)
-    {
-        s->setSize(N + 1);
-        *s = 0;
-    }
+    startWeightSums(sums);
     scalar* sLo = sums.volumeLo.data();
     scalar* sHi = sums.volumeHi.data();
     scalar* sBLo = sums.volumeBLo.data();
     scalar* sBHi = sums.volumeBHi.data();
-    const bool kept = perParcelDrag_ && drag;
-    const fusedParcelKernel kernel(column_);
-    scalar vol[chunkSize], w[chunkSize], Dformed[chunkSize];
+    scalar vol[chunkSize], w[chunkSize], D[chunkSize];
     float r[chunkSize];
     label seg[chunkSize];
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
         const label m = min(label(chunkSize), n - p0);
-        const scalar* D = Dformed;
-        if (kept)
-        {
-            locateKept(kernel, m, &x[p0], &v[p0], dt, seg, w);
-            D = parcelD_.cdata() + p0;
-        }
-        else
-        {
-            provisionalChunk
-            (
-                gas, m, &x[p0], &v[p0], parcels_.radii(p0, m, r), dt, seg, w,
-                Dformed
-            );
-        }
+        provisionalChunk
+        (
+            gas, m, &x[p0], &v[p0], parcels_.radii(p0, m, r), dt, seg, w, D
+        );
         parcelVolumes(p0, m, vol);
         for (label j = 0; j < m; ++j)
         {
             const label k = seg[j];
-            // The half cells' parcels are left out, as of [A1]-[A6]
-            if (k < 1 || k > N - 1) continue;
             scalar lo, hi;
             parcelForcing::faceWeights(beta, w[j], lo, hi);
             // vol b as dragLaw::faceTerms forms it
@@ -507,13 +552,7 @@ void Foam::mppic1D::parcelCloud::formWeightSums
             sBHi[k] += vb*hi;
         }
     }
-    if (Pstream::parRun())
-    {
-        for (scalarField* s : f)
-        {
-            sumOverProcessors(*s);
-        }
-    }
+    completeWeightSums(sums);
 }
 
 

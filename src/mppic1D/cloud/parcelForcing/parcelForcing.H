@@ -64,19 +64,26 @@ struct parcelForcing
     //  lower and the upper neighbouring face (its own face takes
     //  1 - lo - hi), beta times the narrow hat plus 1 - beta times the
     //  wide one: beta (1/2 - w)+ + (1 - beta)(1 - w)/2 and
-    //  beta (w - 1/2)+ + (1 - beta) w/2
-    static inline void faceWeights
+    //  beta (w - 1/2)+ + (1 - beta) w/2. V: a scalar, or a vector of
+    //  them (GCC's vector extensions: the sums of the drag per parcel in
+    //  the vector kernels, simdKernels::dragSums), elementwise the same
+    //  operations; inlined: no ABI of a vector argument applies
+    #pragma GCC diagnostic push
+    #pragma GCC diagnostic ignored "-Wpsabi"
+    template<class V>
+    __attribute__((always_inline)) static inline void faceWeights
     (
         const scalar beta,
-        const scalar w,
-        scalar& lo,
-        scalar& hi
+        const V& w,
+        V& lo,
+        V& hi
     )
     {
         const scalar wide = 0.5*(1 - beta);
         lo = beta*(w < 0.5 ? 0.5 - w : 0) + wide*(1 - w);
         hi = beta*(w > 0.5 ? w - 0.5 : 0) + wide*w;
     }
+    #pragma GCC diagnostic pop
 
     //- accLo and accHi of n segments, zero
     void zeroInterpolation(const label n)

@@ -50,6 +50,7 @@ SourceFiles
 
 #include "fusedParcelKernel.H"
 #include "dragLaw.H"
+#include "parcelForcing.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -86,6 +87,19 @@ struct simdKernels
         //- Whether the m parcels share one radius (D_s then formed once)
         bool oneRadius;
     };
+
+    //- The sums of stressInterpolation conservative (doc/scheme.md
+    //  section 5.2.2) in dragSums: whether asked for, and the narrow hat's
+    //  share beta of the weights (parcelForcing::faceWeights)
+    struct weightInputs
+    {
+        bool sum;
+        scalar beta;
+    };
+
+    //- The number of terms of dragSums: vol and the five of the sums, and
+    //  with the weights the four of vol lo, vol hi, vol b lo, vol b hi
+    static constexpr label nTerms = 6, nWeightedTerms = 10;
 
     //- The parcel update [35], [19] of parcels whose x~ segment, weight
     //  and D are given (moveDragged): the non-drag acceleration and u~_G
@@ -180,15 +194,18 @@ struct simdKernels
     //  forms it (0 without drag); for segments kMin, kMin + 1 (kMax - kMin
     //  <= 1), per segment lanes of vol and of the five terms of the sums:
     //  the face-sum terms [A1]-[A6] of dragLaw::faceTerms (vol b, vol D b,
-    //  vol D b v) and theta(x~)'s [40] (1 - w) vol and w vol; otherwise
-    //  the segment k and weight w of each x~ and the five terms into t
+    //  vol D b v) and theta(x~)'s [40] (1 - w) vol and w vol, and where
+    //  the weights are asked for vol lo, vol hi, vol b lo and vol b hi
+    //  (parcelForcing::faceWeights of w); otherwise the segment k and
+    //  weight w of each x~ and the terms but vol into t
     void (*dragSums)
     (
         const column&, const label m, const scalar* x, const scalar* v,
         const float* r, const scalar* vol, const bool oneVolume,
-        const dragInputs&, label* k,
+        const dragInputs&, const weightInputs&, label* k,
         scalar* w, scalar* D, label& kMin, label& kMax,
-        scalar t[5][fusedParcelKernel::maxChunk], scalar lanes[2][6][8]
+        scalar t[nWeightedTerms - 1][fusedParcelKernel::maxChunk],
+        scalar lanes[2][nWeightedTerms][8]
     );
 
     //- mppicColumn::sorted on a uniform column: the number of parcels

@@ -1031,25 +1031,29 @@ void moveDragged
 }
 
 
-// Lanes of the six terms of the parcels of a chunk in segments kMin,
+// Lanes of NT terms of the parcels of a chunk in segments kMin,
 // kMin + 1 that lie in the lower segment (Upper false) or the upper one
-template<bool Upper>
+template<bool Upper, int NT>
 mppic1D_lane void segmentLaneSums
 (
     const label m,
     const label* __restrict__ k,
     const label kMin,
-    const scalar* const term[6],
-    scalar lanes[6][8]
+    const scalar* const term[NT],
+    scalar lanes[NT][8]
 )
 {
     const L zero = bc(0), k0 = bc(scalar(kMin));
-    L a[6] = {zero, zero, zero, zero, zero, zero};
+    L a[NT];
+    for (int i = 0; i < NT; ++i)
+    {
+        a[i] = zero;
+    }
     label j = 0;
     for (; j + 8 <= m; j += 8)
     {
         const auto upper = simd::segmentLanes<W>(k + j) > k0;
-        for (int i = 0; i < 6; ++i)
+        for (int i = 0; i < NT; ++i)
         {
             const L ti = simd::load<W>(term[i] + j);
             a[i] =
@@ -1057,7 +1061,7 @@ mppic1D_lane void segmentLaneSums
               + (Upper ? select(upper, ti, zero) : select(upper, zero, ti));
         }
     }
-    for (int i = 0; i < 6; ++i)
+    for (int i = 0; i < NT; ++i)
     {
         simd::store(lanes[i], a[i]);
     }
@@ -1065,7 +1069,7 @@ mppic1D_lane void segmentLaneSums
     {
         if ((k[j + l] > kMin) == Upper)
         {
-            for (int i = 0; i < 6; ++i)
+            for (int i = 0; i < NT; ++i)
             {
                 lanes[i][l] += term[i][j + l];
             }
@@ -1098,6 +1102,32 @@ mppic1D_lane void sumTerms
 }
 
 
+// The terms of the sums of stressInterpolation conservative of a parcel of
+// volume vol, vol b volB and weight w (V: a scalar, or a register of
+// them): vol lo, vol hi, vol b lo and vol b hi of the weights on the lower
+// and upper neighbouring face (parcelForcing::faceWeights)
+template<class V>
+mppic1D_lane void weightTerms
+(
+    const scalar beta,
+    const V& vol,
+    const V& volB,
+    const V& w,
+    V& t0,
+    V& t1,
+    V& t2,
+    V& t3
+)
+{
+    V lo, hi;
+    parcelForcing::faceWeights(beta, w, lo, hi);
+    t0 = vol*lo;
+    t1 = vol*hi;
+    t2 = volB*lo;
+    t3 = volB*hi;
+}
+
+
 // What the sums of a chunk in segments kMin, kMin + 1 take in registers:
 // the column, the drag law (without the Re term), the factors of its cells
 // (as lawLoop selects them) and the constant weights of the wall segments
@@ -1107,6 +1137,9 @@ struct laneLaw
     scalar c, Ds0, vol0;
     scalar f10, f11, f12;
     bool hasF1;
+
+    // beta of the weights of stressInterpolation conservative
+    scalar beta;
 
     // The lower segment's weight fixed (segment 0: 1, N: 0) or the upper's
     // (segment N: 0)
@@ -1194,8 +1227,8 @@ mppic1D_lane laneParcels<Wr> laneFront
 
 
 // D (kept) and the six terms t of the sums of laneParcels p at j (lawD,
-// sumTerms)
-template<int Wr, bool OneVolume>
+// sumTerms), with Weights the four of the weights after them
+template<int Wr, bool OneVolume, bool Weights>
 mppic1D_lane void laneBack
 (
     const laneLaw& c,
@@ -1203,7 +1236,7 @@ mppic1D_lane void laneBack
     const laneParcels<Wr>& p,
     const scalar* __restrict__ vol,
     scalar* __restrict__ D,
-    simd::lanesOf<Wr, 1> t[6]
+    simd::lanesOf<Wr, 1> t[simdKernels::nWeightedTerms]
 )
 {
     typedef simd::lanesOf<Wr, 1> R;
@@ -1219,22 +1252,26 @@ mppic1D_lane void laneBack
         b(c.dt).a, Dv.a, vl.a, p.vv.a, p.w.a, t[1].a, t[2].a, t[3].a,
         t[4].a, t[5].a
     );
+    if (Weights)
+    {
+        weightTerms(c.beta, vl.a, t[1].a, p.w.a, t[6].a, t[7].a, t[8].a, t[9].a);
+    }
 }
 
 
-// The terms t of a register added to the lanes of the lower segment (a0)
-// and the upper one (a1), as segmentLaneSums adds them
-template<int Wr, bool Span>
+// The NT terms t of a register added to the lanes of the lower segment
+// (a0) and the upper one (a1), as segmentLaneSums adds them
+template<int Wr, bool Span, int NT>
 mppic1D_lane void addLaneTerms
 (
-    const simd::lanesOf<Wr, 1> t[6],
+    const simd::lanesOf<Wr, 1> t[],
     const simd::masksOf<Wr, 1>& upper,
-    simd::lanesOf<Wr, 1> a0[6],
-    simd::lanesOf<Wr, 1> a1[6]
+    simd::lanesOf<Wr, 1> a0[NT],
+    simd::lanesOf<Wr, 1> a1[NT]
 )
 {
     const simd::lanesOf<Wr, 1> zero = simd::broadcastOf<Wr, 1>::value(0);
-    for (int i = 0; i < 6; ++i)
+    for (int i = 0; i < NT; ++i)
     {
         if (Span)
         {
@@ -1251,11 +1288,12 @@ mppic1D_lane void addLaneTerms
 
 // The sums of a chunk whose x~ lie in segments kMin, kMin + 1 (Span: both)
 // in registers: per segment lanes of vol and the five terms of dragSums
-// (lane l: parcels j = l mod 8), D kept. Eight lanes in passes of one
-// register each (the twelve sums of a register, the constants and the
-// work of a parcel fit the registers of every path); the last m mod 8
-// parcels in lanes 0 .. m mod 8 - 1, one a time
-template<bool Span, bool PerRadius, bool InterpEps, bool OneVolume>
+// (with Weights nine) (lane l: parcels j = l mod 8), D kept. Eight lanes
+// in passes of one register each (the twelve sums of a register, the
+// constants and the work of a parcel fit the registers of every path;
+// with Weights twenty, beyond the sixteen of avx2 and sse2); the last
+// m mod 8 parcels in lanes 0 .. m mod 8 - 1, one a time
+template<bool Span, bool PerRadius, bool InterpEps, bool OneVolume, bool Weights>
 mppic1D_lane void laneSumsLoop
 (
     const laneLaw& c,
@@ -1265,10 +1303,12 @@ mppic1D_lane void laneSumsLoop
     const float* __restrict__ r,
     const scalar* __restrict__ vol,
     scalar* __restrict__ D,
-    scalar lanes[2][6][8]
+    scalar lanes[2][simdKernels::nWeightedTerms][8]
 )
 {
     typedef simd::lanesOf<W, 1> R;
+    constexpr int NT =
+        Weights ? simdKernels::nWeightedTerms : simdKernels::nTerms;
     const label m8 = m - m % 8;
     auto front = [&](const label j)
     {
@@ -1278,8 +1318,12 @@ mppic1D_lane void laneSumsLoop
     for (int h = 0; h < 8; h += W)
     {
         const R zero = simd::broadcastOf<W, 1>::value(0);
-        R a0[6] = {zero, zero, zero, zero, zero, zero};
-        R a1[6] = {zero, zero, zero, zero, zero, zero};
+        R a0[NT], a1[NT];
+        for (int i = 0; i < NT; ++i)
+        {
+            a0[i] = zero;
+            a1[i] = zero;
+        }
 
         // In two stages a register: the front (to Re^(2/3)) of the next
         // register issued before the back (D, the terms) of this one, so
@@ -1307,12 +1351,12 @@ mppic1D_lane void laneSumsLoop
             }
             const laneParcels<W> pNext =
                 j8 + 8 < m8 ? front(j8 + 8 + h) : p;
-            R t[6];
-            laneBack<W, OneVolume>(c, j8 + h, p, vol, D, t);
-            addLaneTerms<W, Span>(t, p.upper, a0, a1);
+            R t[simdKernels::nWeightedTerms];
+            laneBack<W, OneVolume, Weights>(c, j8 + h, p, vol, D, t);
+            addLaneTerms<W, Span, NT>(t, p.upper, a0, a1);
             p = pNext;
         }
-        for (int i = 0; i < 6; ++i)
+        for (int i = 0; i < NT; ++i)
         {
             simd::memoryOf<W, 1>::store(lanes[0][i] + h, a0[i]);
             simd::memoryOf<W, 1>::store(lanes[1][i] + h, a1[i]);
@@ -1320,7 +1364,7 @@ mppic1D_lane void laneSumsLoop
     }
     if (m8 == 0)
     {
-        for (int i = 0; i < 6; ++i)
+        for (int i = 0; i < NT; ++i)
         {
             for (int l = 0; l < 8; ++l)
             {
@@ -1332,18 +1376,18 @@ mppic1D_lane void laneSumsLoop
     for (label j = m8; j < m; ++j)
     {
         typedef simd::lanesOf<1, 1> S;
-        S a0[6], a1[6];
-        for (int i = 0; i < 6; ++i)
+        S a0[NT], a1[NT];
+        for (int i = 0; i < NT; ++i)
         {
             a0[i].a = lanes[0][i][j - m8];
             a1[i].a = lanes[1][i][j - m8];
         }
         const laneParcels<1> p =
             laneFront<1, Span, PerRadius, InterpEps>(c, j, x, v, r);
-        S t[6];
-        laneBack<1, OneVolume>(c, j, p, vol, D, t);
-        addLaneTerms<1, Span>(t, p.upper, a0, a1);
-        for (int i = 0; i < 6; ++i)
+        S t[simdKernels::nWeightedTerms];
+        laneBack<1, OneVolume, Weights>(c, j, p, vol, D, t);
+        addLaneTerms<1, Span, NT>(t, p.upper, a0, a1);
+        for (int i = 0; i < NT; ++i)
         {
             lanes[0][i][j - m8] = a0[i].a;
             lanes[1][i][j - m8] = a1[i].a;
@@ -1409,10 +1453,11 @@ void laneDragSums
     const scalar* __restrict__ vol,
     const bool oneVolume,
     const simdKernels::dragInputs& in,
+    const simdKernels::weightInputs& weights,
     const label kMin,
     const label kMax,
     scalar* __restrict__ D,
-    scalar lanes[2][6][8]
+    scalar lanes[2][simdKernels::nWeightedTerms][8]
 )
 {
     const dragLaw& law = in.law;
@@ -1442,19 +1487,29 @@ void laneDragSums
     c.wLo = kMin == 0 ? 1 : 0;
     c.hiFixed = kMin + 1 == N;
     c.wHi = 0;
+    c.beta = weights.beta;
 
     const bool span = kMax > kMin;
     const bool perRadius = law.perRadius && !in.oneRadius;
-    #define callLaneSums(Span, PerRadius, Interp)                            \
-        if (oneVolume)                                                       \
+    #define callLaneSumsWeights(Span, PerRadius, Interp, OneVolume)          \
+        if (weights.sum)                                                     \
         {                                                                    \
-            laneSumsLoop<Span, PerRadius, Interp, true>                      \
+            laneSumsLoop<Span, PerRadius, Interp, OneVolume, true>           \
             (c, m, x, v, r, vol, D, lanes);                                  \
         }                                                                    \
         else                                                                 \
         {                                                                    \
-            laneSumsLoop<Span, PerRadius, Interp, false>                     \
+            laneSumsLoop<Span, PerRadius, Interp, OneVolume, false>          \
             (c, m, x, v, r, vol, D, lanes);                                  \
+        }
+    #define callLaneSums(Span, PerRadius, Interp)                            \
+        if (oneVolume)                                                       \
+        {                                                                    \
+            callLaneSumsWeights(Span, PerRadius, Interp, true)               \
+        }                                                                    \
+        else                                                                 \
+        {                                                                    \
+            callLaneSumsWeights(Span, PerRadius, Interp, false)              \
         }
     #define callLaneSumsSpan(PerRadius)                                      \
         if (span && in.interpolateEps)                                       \
@@ -1477,6 +1532,7 @@ void laneDragSums
     else { callLaneSumsSpan(false) }
     #undef callLaneSumsSpan
     #undef callLaneSums
+    #undef callLaneSumsWeights
 }
 
 
@@ -1497,13 +1553,14 @@ void dragSums
     const scalar* __restrict__ vol,
     const bool oneVolume,
     const simdKernels::dragInputs& in,
+    const simdKernels::weightInputs& weights,
     label* __restrict__ k,
     scalar* __restrict__ w,
     scalar* __restrict__ D,
     label& kMin,
     label& kMax,
-    scalar t[5][fusedParcelKernel::maxChunk],
-    scalar lanes[2][6][8]
+    scalar t[simdKernels::nWeightedTerms - 1][fusedParcelKernel::maxChunk],
+    scalar lanes[2][simdKernels::nWeightedTerms][8]
 )
 {
     // Drag without the Re term and x~ in two neighbouring segments (nearly
@@ -1517,7 +1574,8 @@ void dragSums
         {
             laneDragSums
             (
-                col, m, x, v, r, vol, oneVolume, in, kMin, kMax, D, lanes
+                col, m, x, v, r, vol, oneVolume, in, weights, kMin, kMax, D,
+                lanes
             );
             return;
         }
@@ -1553,16 +1611,48 @@ void dragSums
             in.dt, D[j], vol[j], v[j], w[j], t0[j], t1[j], t2[j], t3[j], t4[j]
         );
     }
+    scalar* __restrict__ t5 = t[5];
+    scalar* __restrict__ t6 = t[6];
+    scalar* __restrict__ t7 = t[7];
+    scalar* __restrict__ t8 = t[8];
+    if (weights.sum)
+    {
+        const scalar beta = weights.beta;
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
+        {
+            weightTerms(beta, vol[j], t0[j], w[j], t5[j], t6[j], t7[j], t8[j]);
+        }
+    }
     if (!few)
     {
         return;
     }
 
-    const scalar* term[6] = {vol, t0, t1, t2, t3, t4};
-    segmentLaneSums<false>(m, k, kMin, term, lanes[0]);
-    if (kMax > kMin)
+    // The lanes of the terms, six a loop (the registers of the sums of
+    // a segment)
+    const scalar* term[simdKernels::nWeightedTerms] =
+        {vol, t0, t1, t2, t3, t4, t5, t6, t7, t8};
+    constexpr label nT = simdKernels::nTerms;
+    for (label h = 0; h <= kMax - kMin; ++h)
     {
-        segmentLaneSums<true>(m, k, kMin, term, lanes[1]);
+        scalar (*segLanes)[8] = lanes[h];
+        if (h == 0)
+        {
+            segmentLaneSums<false, nT>(m, k, kMin, term, segLanes);
+        }
+        else
+        {
+            segmentLaneSums<true, nT>(m, k, kMin, term, segLanes);
+        }
+        if (weights.sum && h == 0)
+        {
+            segmentLaneSums<false, 4>(m, k, kMin, term + nT, segLanes + nT);
+        }
+        else if (weights.sum)
+        {
+            segmentLaneSums<true, 4>(m, k, kMin, term + nT, segLanes + nT);
+        }
     }
 }
 

@@ -303,14 +303,12 @@ void Foam::mppic1D::mppicColumn::evolve()
     // the gas state at n [22], [31]-[33]
     cloud_.prepareStep(dt);
     gas_.stateAtN(cloud_.theta());
-    cloud_.formSums(gas_, dt, sums_);
-    if (stressInterpolation_.perParcel(cloud_.stress().active()))
-    {
-        cloud_.formWeightSums
-        (
-            gas_, dt, stressInterpolation_.narrowWeight(), sums_
-        );
-    }
+    cloud_.formSums
+    (
+        gas_, dt, sums_,
+        stressInterpolation_.perParcel(cloud_.stress().active()),
+        stressInterpolation_.narrowWeight()
+    );
     timers_.end(stageTimers::sums);
 
     // The grid system [14], [36], [39], [42]; the gas to n+1
