@@ -16,8 +16,10 @@ run writes (fields, parcels, sampled lines) must be the same bytes:
   parcel: the run sums of differing volumes);
 - granular sedimentation with 100 times the parcels, stressInterpolation
   conservative and dragVoidFraction interpolated (the drag per parcel:
-  the sums, those of the weights among them, in lanes), and the same
-  with the Re^(2/3) term (the sums per parcel).
+  the sums, those of the weights among them, in lanes), the same with the
+  Re^(2/3) term (the sums per parcel), and with the upwind void fraction
+  (the fused pass; the sums of the weights in the drag per parcel's
+  lanes, a pass of their own).
 
 A path this processor cannot run is not counted: the solver refuses it
 (FatalError naming MPPIC_SIMD) and the test prints a SKIP line saying so.
@@ -87,12 +89,12 @@ def two_sets(cp):
         f.write(text)
 
 
-def conservative(cp, reynolds):
-    """100 times the parcels, the conservative coupling with the drag per
-    parcel (dragVoidFraction interpolated), with the Re term or not."""
+def conservative(cp, eps, reynolds):
+    """100 times the parcels, the conservative coupling with the drag void
+    fraction eps, with the Re term or not."""
     scale(cp, 100, ["47746"])
     add_entries(cp, {"stressInterpolation": "conservative",
-                     "dragVoidFraction": "interpolated"})
+                     "dragVoidFraction": eps})
     set_entry(cp, "drag/ReynoldsTerm", "true" if reynolds else "false")
 
 
@@ -103,9 +105,11 @@ CASES = [
      lambda cp: scale(cp, 100, ["47760", "5970"])),
     ("dispersedSlug", "slugSets", 0.4, two_sets),
     ("granularSedimentation", "granularCons", 0.4,
-     lambda cp: conservative(cp, False)),
+     lambda cp: conservative(cp, "interpolated", False)),
     ("granularSedimentation", "granularConsRe", 0.4,
-     lambda cp: conservative(cp, True)),
+     lambda cp: conservative(cp, "interpolated", True)),
+    ("granularSedimentation", "granularConsUpwind", 0.4,
+     lambda cp: conservative(cp, "upwind", False)),
 ]
 
 

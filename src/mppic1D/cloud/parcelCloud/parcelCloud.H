@@ -350,6 +350,24 @@ private:
                 scalar* vol
             ) const;
 
+            //- The sums of the drag per parcel in the vector kernels
+            //  (simdKernels::dragSums) on a uniform column, in runs of one
+            //  segment: of vol, vol b, vol D b and vol D b v into face[0]
+            //  .. face[3] (each null: not summed), of theta(x~) [40] into
+            //  pad (null: not summed), with weights those of
+            //  formWeightSums into face[4] .. face[7]; each parcel's D
+            //  into keptD (null: not kept)
+            void kernelSums
+            (
+                const columnGas& gas,
+                const scalar dt,
+                const bool weights,
+                const scalar beta,
+                scalarField* const face[8],
+                scalar* pad,
+                scalar* keptD
+            ) const;
+
             //- twoPassSums in the vector kernels (perParcelDrag_): the
             //  face sums in lanes, each parcel's D kept for the move; with
             //  weights those of formWeightSums too, in the same lanes
@@ -366,7 +384,8 @@ private:
             //  their own (the fused pass, the two passes): vol_p and
             //  vol_p b_p times each parcel's weights on its segment's
             //  lower and upper neighbouring face (narrow hat share beta;
-            //  section 5.2.2)
+            //  section 5.2.2); in the vector kernels (kernelSums) where
+            //  they run
             void formWeightSums
             (
                 const columnGas& gas,

@@ -234,66 +234,48 @@ void Foam::mppic1D::parcelCloud::parcelVolumes
 }
 
 
-void Foam::mppic1D::parcelCloud::draggedSums
+void Foam::mppic1D::parcelCloud::kernelSums
 (
     const columnGas& gas,
     const scalar dt,
     const bool weights,
     const scalar beta,
-    parcelSums& sums
-)
+    scalarField* const face[8],
+    scalar* pad,
+    scalar* keptD
+) const
 {
     const label n = parcels_.size();
     const scalar* x = parcels_.x().cdata();
     const scalar* v = parcels_.v().cdata();
     const simdKernels& kernels = simdKernels::active();
-
-    scalarField& sVol = sums.volume;
-    scalarField& sB = sums.volumeB;
-    scalarField& sDB = sums.volumeDB;
-    scalarField& sDBV = volumeDBV_;
-    padTheta_ = 0;
-    if (weights)
-    {
-        startWeightSums(sums);
-    }
-
-    // The sums of the terms of simdKernels::dragSums in their order: the
-    // four face sums, theta(x~) [40] below and above, and the weights'
-    // four
-    scalarField* face[8] =
-    {
-        &sVol, &sB, &sDB, &sDBV, &sums.volumeLo, &sums.volumeHi,
-        &sums.volumeBLo, &sums.volumeBHi
-    };
     const label nT =
         weights ? simdKernels::nWeightedTerms : simdKernels::nTerms;
-    for (label i = 0; i < 4; ++i)
-    {
-        *face[i] = 0;
-    }
-    parcelD_.setSize(n);
-    scalar* D = parcelD_.data();
 
     // theta(x~) [40] and the face sums in runs of one segment, as
     // twoPassSums sums them: a chunk in two neighbouring segments adds its
     // lanes' totals, others parcel by parcel
     label seg[chunkSize];
-    scalar w[chunkSize], vol[chunkSize];
+    scalar w[chunkSize], vol[chunkSize], chunkD[chunkSize];
     scalar t[simdKernels::nWeightedTerms - 1][chunkSize];
     scalar lanes[2][simdKernels::nWeightedTerms][8];
     float r[chunkSize];
-    scalar* pad = padTheta_.data();
     label kRun = 0;
     scalar run[simdKernels::nWeightedTerms] = {};
     auto close = [&]()
     {
         for (label i = 0; i < 4; ++i)
         {
-            (*face[i])[kRun] += run[i];
+            if (face[i])
+            {
+                (*face[i])[kRun] += run[i];
+            }
         }
-        pad[kRun] += run[4];
-        pad[kRun + 1] += run[5];
+        if (pad)
+        {
+            pad[kRun] += run[4];
+            pad[kRun + 1] += run[5];
+        }
         for (label i = simdKernels::nTerms; i < nT; ++i)
         {
             (*face[i - 2])[kRun] += run[i];
@@ -334,8 +316,8 @@ void Foam::mppic1D::parcelCloud::draggedSums
         kernels.dragSums
         (
             kernel.uniform(), m, x + p0, v + p0, parcels_.radii(p0, m, r),
-            vol, oneVolume, in, weighted, seg, w, D + p0, kMin, kMax, t,
-            lanes
+            vol, oneVolume, in, weighted, seg, w,
+            keptD ? keptD + p0 : chunkD, kMin, kMax, t, lanes
         );
         if (kMax - kMin <= 1)
         {
@@ -364,6 +346,41 @@ void Foam::mppic1D::parcelCloud::draggedSums
         }
     }
     close();
+}
+
+
+void Foam::mppic1D::parcelCloud::draggedSums
+(
+    const columnGas& gas,
+    const scalar dt,
+    const bool weights,
+    const scalar beta,
+    parcelSums& sums
+)
+{
+    // The sums of the terms of simdKernels::dragSums in their order: the
+    // four face sums, (theta(x~) [40] below and above,) and the weights'
+    // four
+    scalarField* const face[8] =
+    {
+        &sums.volume, &sums.volumeB, &sums.volumeDB, &volumeDBV_,
+        &sums.volumeLo, &sums.volumeHi, &sums.volumeBLo, &sums.volumeBHi
+    };
+    for (label i = 0; i < 4; ++i)
+    {
+        *face[i] = 0;
+    }
+    padTheta_ = 0;
+    if (weights)
+    {
+        startWeightSums(sums);
+    }
+    parcelD_.setSize(parcels_.size());
+
+    kernelSums
+    (
+        gas, dt, weights, beta, face, padTheta_.data(), parcelD_.data()
+    );
 
     completeSums(dt, sums);
     if (weights)
@@ -519,11 +536,27 @@ void Foam::mppic1D::parcelCloud::formWeightSums
     // doc/scheme.md section 5.2.2: a pass of its own over the parcels at
     // x~, with the segment, weight and D_p as the other sums have them
     // (formed again)
+    startWeightSums(sums);
+
+    // On a uniform column with the drag law's form: in the vector kernels
+    // of the drag per parcel (their other sums not taken, D not kept)
+    const bool law = !drag_->active() || drag_->law().available;
+    if (column_.uniform() && law && !leaving_)
+    {
+        scalarField* const face[8] =
+        {
+            nullptr, nullptr, nullptr, nullptr,
+            &sums.volumeLo, &sums.volumeHi, &sums.volumeBLo, &sums.volumeBHi
+        };
+        kernelSums(gas, dt, true, beta, face, nullptr, nullptr);
+        completeWeightSums(sums);
+        return;
+    }
+
     const label n = parcels_.size();
     const scalarField& x = parcels_.x();
     const scalarField& v = parcels_.v();
     const bool drag = drag_->active();
-    startWeightSums(sums);
     scalar* sLo = sums.volumeLo.data();
     scalar* sHi = sums.volumeHi.data();
     scalar* sBLo = sums.volumeBLo.data();
