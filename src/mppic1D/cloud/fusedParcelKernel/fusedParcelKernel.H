@@ -207,11 +207,10 @@ public:
         //  column, a chunk of whole lanes (m a multiple of 8: the last
         //  chunk too, mostly) whose x~ lie in one segment or two
         //  neighbouring ones and whose parcels are of one species
-        //  (in.code), no stress interpolation
+        //  (in.code)
         bool inLanes(const label m, const inputs& in) const
         {
-            return uniform_.rdx > 0 && m > 0 && m % 8 == 0 && in.code >= 0
-                && !in.accLo;
+            return uniform_.rdx > 0 && m > 0 && m % 8 == 0 && in.code >= 0;
         }
 
         //- move for a chunk that inLanes takes, in one loop of lanes that

@@ -310,7 +310,19 @@ mppic1D_lane C countPass(const C& n, const simd::masksOf<W, passRegisters>& c)
 }
 
 
-template<bool Span, bool Walls>
+// The stress acceleration's change within the segments k0, k0 + 1 of x~
+// that moveInLanesLoop adds with Interp (as moveUniformLoop): accLo and
+// accHi of the two, and the constant weights of the wall segments (the
+// lower one's fixed at wLo in segment 0 or N, the upper's at 0 in N)
+struct laneInterpolation
+{
+    scalar lo0, lo1, hi0, hi1;
+    bool loFixed, hiFixed;
+    scalar wLo;
+};
+
+
+template<bool Span, bool Walls, bool Interp>
 mppic1D_lane void moveInLanesLoop
 (
     const label m,
@@ -324,6 +336,7 @@ mppic1D_lane void moveInLanesLoop
     const label k0,
     const scalar sLo,
     const scalar sHi,
+    const laneInterpolation& ip,
     scalar* __restrict__ vMax,
     bool outside[2],
     simdKernels::laneSums& sums
@@ -375,19 +388,49 @@ mppic1D_lane void moveInLanesLoop
             // [35], [19] and the reflection
             const auto up = vv > zero;
             H b = select(up, Bu, Bd), a = select(up, Au, Ad);
-            if (Span)
+            H vs = vv;
+            if (Span || Interp)
             {
-                // Segment of x~
+                // Segment of x~ (reflected: with Interp its weight too)
                 const H y =
-                    Walls
+                    Walls || Interp
                   ? reflected(advanced(xv, vv, dtL), lo, hi)
                   : advanced(xv, vv, dtL);
-                const auto upper =
-                    aboveSegment(uniformCoordinate(y, xc0, rdx), kk0);
-                b = select(upper, select(up, Bu1, Bd1), b);
-                a = select(upper, select(up, Au1, Ad1), a);
+                const H sy = uniformCoordinate(y, xc0, rdx);
+                const auto upper = aboveSegment(sy, Span ? kk0 : bcPass(GREAT));
+                if (Span)
+                {
+                    b = select(upper, select(up, Bu1, Bd1), b);
+                    a = select(upper, select(up, Au1, Ad1), a);
+                }
+                if (Interp)
+                {
+                    // The weight of x~ (uniformWeight) and the stress
+                    // acceleration's change there, v + dt ex for [35]
+                    H w = sy - (Span ? select(upper, kk0, km1) : km1);
+                    if (ip.loFixed)
+                    {
+                        w = select(upper, w, bcPass(ip.wLo));
+                    }
+                    if (Span && ip.hiFixed)
+                    {
+                        w = select(upper, zero, w);
+                    }
+                    const H half = bcPass(0.5);
+                    const H aLo =
+                        Span
+                      ? select(upper, bcPass(ip.lo1), bcPass(ip.lo0))
+                      : bcPass(ip.lo0);
+                    const H aHi =
+                        Span
+                      ? select(upper, bcPass(ip.hi1), bcPass(ip.hi0))
+                      : bcPass(ip.hi0);
+                    const H ex =
+                        select(w < half, (half - w)*aLo, (w - half)*aHi);
+                    vs = vv + dtL*ex;
+                }
             }
-            H vp = velocity(b, a, vv);
+            H vp = velocity(b, a, vs);
             H xp = advanced(xv, vp, dtL);
             if (Walls)
             {
@@ -551,18 +594,34 @@ void moveInLanes
     const scalar sLo = k0 == 0 ? -GREAT : scalar(k0 - 1);
     const scalar sHi = kHi == N ? GREAT : scalar(kHi);
 
-    #define callMoveInLanesLoop(Span, Walls)                                 \
-        moveInLanesLoop<Span, Walls>                                         \
+    // The interpolated stress acceleration of segments k0, kHi
+    const bool interp = in.accLo;
+    laneInterpolation ip{0, 0, 0, 0, k0 == 0 || k0 == N, kHi == N, 0};
+    ip.wLo = k0 == 0 ? 1 : 0;
+    if (interp)
+    {
+        ip.lo0 = in.accLo[k0];
+        ip.lo1 = in.accLo[kHi];
+        ip.hi0 = in.accHi[k0];
+        ip.hi1 = in.accHi[kHi];
+    }
+
+    #define callMoveInLanesLoop(Span, Walls, Interp)                         \
+        moveInLanesLoop<Span, Walls, Interp>                                 \
         (                                                                    \
             m, x + p0, v + p0, col, in.dt, in.e, in.B + c0, in.A + c0, k0,   \
-            sLo, sHi, out.vMax, outside, sums                                \
+            sLo, sHi, ip, out.vMax, outside, sums                            \
         )
+    #define callMoveInLanesInterp(Span, Walls)                               \
+        if (interp) callMoveInLanesLoop(Span, Walls, true);                  \
+        else callMoveInLanesLoop(Span, Walls, false);
 
-    if (span && walls) callMoveInLanesLoop(true, true);
-    else if (span) callMoveInLanesLoop(true, false);
-    else if (walls) callMoveInLanesLoop(false, true);
-    else callMoveInLanesLoop(false, false);
+    if (span && walls) { callMoveInLanesInterp(true, true) }
+    else if (span) { callMoveInLanesInterp(true, false) }
+    else if (walls) { callMoveInLanesInterp(false, true) }
+    else { callMoveInLanesInterp(false, false) }
 
+    #undef callMoveInLanesInterp
     #undef callMoveInLanesLoop
 
     // Away from the walls, x^{n+1} outside the segment may have needed a
