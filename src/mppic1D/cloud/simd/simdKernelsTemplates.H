@@ -27,8 +27,10 @@ Description
     so nearly every chunk's x~ lie in one segment or two neighbouring ones
     (inputs::code, found by the last step). Such a chunk takes
     moveInLanes: one loop over the chunk eight parcels at a time that
-    selects the table entries of [35] by the sign of v and the segment,
-    moves, reflects, and sums the chunk per segment at x^{n+1} and at the
+    selects the table entries of [35] by the sign of v and the segment
+    (and adds the stress acceleration interpolated at the weight of x~
+    where asked), moves, reflects, and sums the chunk per segment at
+    x^{n+1} and at the
     next x~ on the guess that these lie in the same segments. Other chunks
     take moveUniform, whose loops (vectorised by the compiler, one parcel
     an element) give per-parcel segments and weights for the caller to
@@ -41,8 +43,9 @@ Description
     dragSums finds the range of the segments of a chunk's x~ and, for a
     chunk in one or two segments (nearly all of sorted parcels), locates
     x~, evaluates D of the drag law (dragLaw.H) and adds the terms of the
-    sums to their lanes in one loop of registers (laneSumsLoop, D kept);
-    with it, and for other chunks, provisional locates x~ and evaluates D
+    sums (with stressInterpolation conservative those of its weights,
+    parcelForcing::faceWeights, too) to their lanes in one loop of
+    registers (laneSumsLoop, D kept); with it, and for other chunks, provisional locates x~ and evaluates D
     per parcel, and dragSums forms the terms and their lanes. moveDragged
     moves the chunk with the kept D. Those are loops that the compiler
     vectorises: the table entries of a chunk in one or two segments are
