@@ -13,10 +13,13 @@ run writes (fields, parcels, sampled lines) must be the same bytes:
 - binary separation with 100 times the parcels (two species, chunks of
   several species and segments),
 - the dispersed slug in two sets of different nParticle (nParticle per
-  parcel: the run sums of differing volumes),
-- granular sedimentation with 100 times the parcels and
-  stressInterpolation conservative (the interpolated drag void fraction:
-  the per-parcel drag kernels and the coupling's weight sums).
+  parcel: the run sums of differing volumes);
+- granular sedimentation with 100 times the parcels, stressInterpolation
+  conservative and dragVoidFraction interpolated (the drag per parcel:
+  the sums, those of the weights among them, in lanes), the same with the
+  Re^(2/3) term (the sums per parcel), and with the upwind void fraction
+  (the fused pass; the sums of the weights in the drag per parcel's
+  lanes, a pass of their own).
 The first two state the paper's coupling (stressInterpolation face), which
 takes the fused pass.
 
@@ -30,7 +33,7 @@ import os
 import re
 
 import testlib
-from testlib import check, set_entry
+from testlib import add_entries, check, set_entry
 
 PATHS = ["avx512", "avx2", "sse2", "neon"]
 
@@ -97,18 +100,27 @@ def paper(edit):
     return edited
 
 
+def conservative(cp, eps, reynolds):
+    """100 times the parcels, the conservative coupling with the drag void
+    fraction eps, with the Re term or not."""
+    scale(cp, 100, ["47746"])
+    add_entries(cp, {"stressInterpolation": "conservative",
+                     "dragVoidFraction": eps})
+    set_entry(cp, "drag/ReynoldsTerm", "true" if reynolds else "false")
+
+
 CASES = [
     ("granularSedimentation", "granular", 0.4,
      paper(lambda cp: scale(cp, 100, ["47746"]))),
     ("binarySeparation", "binary", 0.2,
      paper(lambda cp: scale(cp, 100, ["47760", "5970"]))),
     ("dispersedSlug", "slugSets", 0.4, two_sets),
-    # the conservative coupling (with its default, the interpolated drag
-    # void fraction): the per-parcel drag kernels and the weight sums
-    ("granularSedimentation", "granularConservative", 0.4,
-     lambda cp: (scale(cp, 100, ["47746"]),
-                 testlib.add_entries(cp, {"stressInterpolation":
-                                          "conservative"}))),
+    ("granularSedimentation", "granularCons", 0.4,
+     lambda cp: conservative(cp, "interpolated", False)),
+    ("granularSedimentation", "granularConsRe", 0.4,
+     lambda cp: conservative(cp, "interpolated", True)),
+    ("granularSedimentation", "granularConsUpwind", 0.4,
+     lambda cp: conservative(cp, "upwind", False)),
 ]
 
 
