@@ -82,10 +82,21 @@ def select():
     # D = 1e20: no slip, the slug only sinks by the adiabatic compression of
     # the gas (4 mm), within 10%
     take("D1e20")
-    # D = 0 to 1 s: free fall, mean velocity -g(1 - rho_G/rho_s)t at 0.3 s
-    # within 1% (displaced-gas pressure gradient ~1e-3), then the impact
-    # packs the wall cell beyond alphaPacked (0.35 s): the solver stops
-    take("D0", expect=OVERPACKED, endTime=1.0, checks=[stability.free_fall])
+    # D = 0 to 2 s: free fall, mean velocity -g(1 - rho_G/rho_s)t at 0.3 s
+    # within 1% (displaced-gas pressure gradient ~1e-3); the layer lands at
+    # about 2.7 m/s, which the paper's linearised stress lets past close
+    # packing (0.35 s) and the automatic re-linearisation at close packing
+    # holds (packingIterations, doc/scheme.md 5.1): at 2 s the particles'
+    # centroid is within a cell of the static bed's. Every coupling, and
+    # without the re-linearisation the old stop
+    take("D0", endTime=2.0, checks=[stability.free_fall, stability.landed])
+    take("D0_conservative", endTime=2.0,
+         checks=[stability.free_fall, stability.landed])
+    s = copy.deepcopy(specs["D0"])
+    s.update(name="D0_packingIterations0", endTime=1.0, expect=OVERPACKED,
+             checks=[stability.free_fall])
+    s["cloud"] = dict(s.get("cloud", {}), packingIterations=0)
+    out.append(s)
     # Uniform theta = 0.99 alphaPacked without gravity: an equilibrium,
     # theta unchanged and parcels at rest to 1e-9 (round-off times G)
     take("pack0.7_g0", endTime=2.0)
@@ -121,10 +132,10 @@ def select():
     # Collision damping (relaxation, nonEquilibrium e 0.9; stability.py's
     # group damping). D = 0: the damping keeps each cell's particle
     # momentum, so the mean velocity of the free fall at 0.3 s stays within
-    # 1% of -g(1 - rho_G/rho_s)t, as without damping; the impact still
-    # packs the wall cell beyond alphaPacked at 0.35 s
-    take("D0_damped", expect=OVERPACKED, endTime=1.0,
-         checks=[stability.free_fall])
+    # 1% of -g(1 - rho_G/rho_s)t, as without damping, and the layer lands
+    # (stability.md: over-packed at 11.9 s)
+    take("D0_damped", endTime=2.0,
+         checks=[stability.free_fall, stability.landed])
     # damping between species of different sizes: problem 9's large top
     # edge and clear/small interface within 5% of the drift flux; problem
     # 10's clear/small interface within 5%, and at 400 s its three species
@@ -159,10 +170,12 @@ def select():
     take("bed2vt_reflect", checks=[stability.packed_at_outlet])
     take("bed2vt_leave")
     take("bed_start2vt_leave")
-    # at 5 v_t the bed is lifted as a packed plug: it over-packs at the
-    # outlet with the paper's linearised stress, and with stressIterations 3
-    # leaves completely (stability.md: at dt 5e-5 the plug stays)
-    take("bed5vt_leave_it0_dt0.001", expect=OVERPACKED)
+    # at 5 v_t the bed is lifted as a packed plug and leaves completely,
+    # with the automatic re-linearisation at close packing
+    # (packingIterations; without it the plug over-packs at the outlet,
+    # 2.6 s) and with stressIterations 3 (stability.md: at dt 5e-5 the plug
+    # stays)
+    take("bed5vt_leave_it0_dt0.001")
     take("bed5vt_leave_it3_dt0.001")
     return out
 

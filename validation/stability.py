@@ -763,6 +763,23 @@ def free_fall(case, spec, t=0.3):
     return [chk("vMean(%gs)" % t, v, ref, 1e-2, rel=True)]
 
 
+def landed(case, spec, total_volume=0.1):
+    """D = 0: the layer has landed on the wall: the centroid of the
+    particle volume at the last written time within one cell of the static
+    bed's (driftflux.static_bed_profile under [7], the bed the layer would
+    rest as). Without drag nothing but the wall, the stress's implicit
+    steps and the packing damp the bounces, so rest is a separate check
+    (at_rest)."""
+    st = spec["stress"]
+    ps, ap = float(st["Ps"]), float(st["alphaPacked"])
+    p = foamio.parcels(case, float(foamio.times(case)[-1]))
+    xc = float(np.average(p["axialPosition"], weights=p["nParticle"]))
+    x = np.linspace(0, L, 200001)
+    th = bed_profile(x, total_volume, ps, ap)
+    ref = float(np.trapz(x*th, x)/np.trapz(th, x))
+    return [chk("centroid", xc, ref, L/spec["cells"], unit=" m")]
+
+
 def locked_hydrostatic(spec):
     """D = 1e20 on problem 8: particles locked to the gas, so the mixture
     settles into hydrostatic balance: the gas below the slug and inside it
@@ -1104,7 +1121,7 @@ def matrix():
     add(base_spec(name="D0", group="coefficients",
                   what="drag constant D = 0 (free fall onto the wall), 20 s",
                   drag={"type": "constant", "D": 0.0}, endTime=20,
-                  writeInterval=0.1, checks=[free_fall, at_rest],
+                  writeInterval=0.1, checks=[free_fall, landed, at_rest],
                   stopChecks=[free_fall]))
     add(base_spec(name="D1e20", group="coefficients",
                   what="drag constant D = 1e20 (locked: no sedimentation), 10 s",
@@ -1391,7 +1408,8 @@ def damped_rows(add, tag, text, cloud, group="damping"):
     add(base_spec(name="D0_" + tag, group=g, cloud=cloud,
                   what=w("drag constant D = 0 (free fall onto the wall), 20 s"),
                   drag={"type": "constant", "D": 0.0}, endTime=20,
-                  writeInterval=0.1, checks=[free_fall, at_rest, max_speed],
+                  writeInterval=0.1,
+                  checks=[free_fall, landed, at_rest, max_speed],
                   stopChecks=[free_fall]))
     add(base_spec(name="oneParcel_" + tag, group=g, cloud=cloud,
                   what=w("one parcel (1000 particles) in the column, 15 s"),

@@ -41,6 +41,11 @@ Foam::mppic1D::gridSystem::gridSystem
     (
         getLabelInRangeOrDefault(cloudDict, "stressIterations", 0, 0, 100)
     ),
+    packingIterations_
+    (
+        getLabelInRangeOrDefault(cloudDict, "packingIterations", 20, 0, 100)
+    ),
+    packingSteps_(0),
     dtOfDtDx_(0),
     residual_(0),
     filtered_(false),
@@ -681,7 +686,12 @@ void Foam::mppic1D::gridSystem::solve
     // > 0 the stress is re-linearised about the last theta~ and the system
     // solved again (Newton on tau(theta~); the parcel sums, hence A..F, do
     // not change): a bed that a large step would push past close packing
-    // then feels the full stress of where it goes
+    // then feels the full stress of where it goes. Where theta^n or the
+    // solve's theta~ reaches alphaPacked in any cell, [26] is taken about
+    // or towards the model's continuation past close packing, and the
+    // linearised stress misses the model's there by orders of magnitude
+    // (doc/scheme.md 5.1): the step then iterates so, up to
+    // packingIterations times, whatever stressIterations says
     // The filtered coupling's 1/theta* (section 5.2.1), with the stress
     // slope of the dilute limit
     if (interpolation.filters(stress))
@@ -700,6 +710,8 @@ void Foam::mppic1D::gridSystem::solve
         );
     }
 
+    const scalar alphaPacked = stressModel.alphaPacked();
+    bool packed = false;
     scalarField thetaPrev;
     for (label iter = 0; ; ++iter)
     {
@@ -715,7 +727,20 @@ void Foam::mppic1D::gridSystem::solve
             residual_ = system_.relativeResidual(X_);
         }
 
-        if (!stress || iter >= stressIterations_) break;
+        if (!stress) break;
+        if (!packed && iter == 0 && packingIterations_ > stressIterations_)
+        {
+            forAll(X_, i)
+            {
+                if (max(X_[i].y(), theta[i]) >= alphaPacked)
+                {
+                    packed = true;
+                    ++packingSteps_;
+                    break;
+                }
+            }
+        }
+        if (iter >= (packed ? packingIterations_ : stressIterations_)) break;
         scalarField thetaNew(N);
         forAll(X_, i)
         {

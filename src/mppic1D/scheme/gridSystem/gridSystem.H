@@ -42,6 +42,9 @@ Usage
         stressIterations | re-linearisations of the solids stress about
                            theta~ per step (0: the paper's [26]), integer
                            in [0, 100]                          | no | 0
+        packingIterations | the most Newton iterations a step takes
+                           where the solve's theta~ reaches alphaPacked
+                           (0: none), integer in [0, 100]     | no | 20
     \endtable
 
 SourceFiles
@@ -82,6 +85,13 @@ class gridSystem
         //- Newton iterations on the solids stress per step (0: the
         //  paper's linearisation about theta^n only)
         const label stressIterations_;
+
+        //- The most Newton iterations of a step whose linearised solve
+        //  reaches close packing in some cell (doc/scheme.md 5.1)
+        const label packingIterations_;
+
+        //- Steps that took them, since the start of the run
+        label packingSteps_;
 
 
         // Per cell
@@ -237,6 +247,10 @@ public:
                 return alphaRhoUfNew_;
             }
             scalar residual() const { return residual_; }
+
+            //- Steps iterated since the start because the linearised
+            //  solve reached close packing
+            label packingSteps() const { return packingSteps_; }
 
             //- The direct solve of the last step, for the log: block
             //  Thomas, or its pentadiagonal form (filtered)

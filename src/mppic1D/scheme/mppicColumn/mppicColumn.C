@@ -252,7 +252,8 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
                 cloudDict_,
                 {
                     "cloudName", "rho", "restitution", "sortInterval",
-                    "stressIterations", "packingTolerance",
+                    "stressIterations", "packingIterations",
+                    "packingTolerance",
                     "fusedParcelPass", "stressInterpolation", "filteredCoeffs",
                     "conservativeCoeffs",
                     "dragVoidFraction",
@@ -358,6 +359,12 @@ void Foam::mppic1D::mppicColumn::reportTiming() const
     (
         column_.nCells(), cloud_.chunksMoved(), cloud_.chunksInLanes()
     );
+    // Only where it happened: the paper's linearisation held elsewhere
+    if (grid_.packingSteps())
+    {
+        Info<< "Steps re-linearised at close packing (packingIterations): "
+            << grid_.packingSteps() << nl << endl;
+    }
 }
 
 
