@@ -27,5 +27,14 @@ for case in sorted(d for d in os.listdir(src)
     ok = lines.get(case, "").startswith("ran") and bool(vtp)
     check("tutorial." + case, ok, "(%s; %d VTK parcel files)" % (
         lines.get(case, "not run"), len(vtp)))
+    # the paper's linearised stress [26] holds in every tutorial: none
+    # takes the automatic re-linearisation at close packing (doc/scheme.md
+    # 5.1), whose count the solver's summary prints when there is one
+    log = os.path.join(dst, case, "log.mppicDenseFoam")
+    text = open(log).read() if os.path.isfile(log) else ""
+    check("tutorial." + case + ".noPackingIterations",
+          bool(text) and "re-linearised at close packing" not in text,
+          "(%s)" % ("no log" if not text else
+                    "%d steps" % text.count("re-linearised")))
 check("tutorials.Allrun", p.returncode == 0, "(exit %d)" % p.returncode)
 testlib.finish()
