@@ -79,6 +79,14 @@ def select():
     take("sed_dt0.1")
     # at dt 1 the bed overshoots close packing as it forms (about 13 s)
     take("sed_dt1", expect=FAILED_STEP)
+    # problem 8 at dt 0.5 with the conservative coupling over-packs the
+    # wall cell at 11.5 s where the grid's theta~ is 0.613: the stress
+    # pushes parcels past a cell centre within the step, beyond what [39]'s
+    # deposit, linear about x~, describes; the stop says so (doc/scheme.md
+    # 5.2.2)
+    take("sed_dt0.5_conservative", endTime=12.0,
+         expect=("stops", "cell centres crossed within the step"),
+         checks=[])
     # D = 1e20: no slip, the slug only sinks by the adiabatic compression of
     # the gas (4 mm), within 10%
     take("D1e20")

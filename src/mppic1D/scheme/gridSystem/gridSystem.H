@@ -242,6 +242,9 @@ public:
             const scalarField& coeffD() const { return coeffD_; }
             const scalarField& coeffE() const { return coeffE_; }
             const scalarField& Q() const { return Q_; }
+
+            //- The solve's unknowns per cell, (a^{n+1}, theta~)
+            const Field<vector2D>& solution() const { return X_; }
             const scalarField& alphaRhoUfNew() const
             {
                 return alphaRhoUfNew_;

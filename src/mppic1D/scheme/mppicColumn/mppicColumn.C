@@ -187,6 +187,12 @@ void Foam::mppic1D::mppicColumn::checkFinite() const
     if (ok && stress.active() && thetaMax > thetaLimit)
     {
         const label i = findMax(theta);
+        // The grid solve's theta~ there tells which limit was passed: at
+        // or above close packing, the stress that the step could not hold;
+        // below it, the parcels' deposit, which [39] takes as linear about
+        // x~ and which is not where the stress pushes parcels past a cell
+        // centre within the step (doc/scheme.md 5.2.2)
+        const scalar thetaGrid = grid_.solution()[i].y();
         FatalErrorInFunction
             << "The particle volume fraction " << thetaMax << " in cell " << i
             << " (x = " << column_.xc()[i] << " m) at time "
@@ -194,6 +200,13 @@ void Foam::mppic1D::mppicColumn::checkFinite() const
             << " exceeds close packing alphaPacked "
             << stress.alphaPacked() << " by more than packingTolerance "
             << packingTolerance_ << nl
+            << "    The grid solve's theta~ there is " << thetaGrid
+            << (
+                   thetaGrid < stress.alphaPacked()
+                 ? ": the parcels moved further than the grid's linear"
+                   " deposit (cell centres crossed within the step)"
+                 : ""
+               ) << nl
             << "    Nothing of this step is written. Reduce deltaT in"
             << " system/controlDict, or set stressIterations (e.g. 3) in"
             << " constant/cloudProperties" << nl
