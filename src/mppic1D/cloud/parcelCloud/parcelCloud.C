@@ -364,11 +364,17 @@ void Foam::mppic1D::parcelCloud::logParcelPass() const
 
     // Storage: nParticle and radius per parcel where they vary within a
     // species (on any processor), and the drag per parcel's D (parcelD_)
+    // where the move does not form it again
     const bool numberStored =
         returnReduce(parcels_.numberPerParcel(), orOp<bool>());
     const bool radiusStored =
         returnReduce(parcels_.radiusPerParcel(), orOp<bool>());
-    const bool dragKept = perParcelDrag_ && drag_->active();
+    const bool dragKept =
+        returnReduce
+        (
+            perParcelDrag_ && drag_->active() && !moveFormsDrag(),
+            orOp<bool>()
+        );
     Info<< "Parcel storage: "
         << returnReduce(parcels_.bytesPerParcel(), maxOp<label>())
          + (dragKept ? label(sizeof(scalar)) : 0)

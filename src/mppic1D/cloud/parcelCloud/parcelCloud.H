@@ -203,8 +203,9 @@ private:
             //  theta^{n+1} [33] and rho_G^{n+1} [31] of all parcels
             bool perParcelDrag_;
 
-            //- With perParcelDrag_: each parcel's D [6] at its x~, formed by
-            //  draggedSums for the move of the same step
+            //- With perParcelDrag_ where the move does not form D again
+            //  (moveFormsDrag): each parcel's D [6] at its x~, formed by
+            //  draggedSums for the move of the same step; otherwise empty
             scalarField parcelD_;
 
             //- True when nParticle is read per parcel (it varies within
@@ -281,6 +282,15 @@ private:
 
         // Two passes (parcelCloudSums.C, parcelCloudMove.C)
 
+            //- With perParcelDrag_: whether draggedMove forms each D again
+            //  from the drag law instead of reading parcelD_: without the
+            //  Re term, with dragVoidFraction interpolated and the radius
+            //  held per species (D is then D_s of the species times the
+            //  factor of the segment's cells at the weight of x~, which the
+            //  move locates anyway; with the Re term, whose Newton steps
+            //  cost more than reading D, or radii per parcel, D is kept)
+            bool moveFormsDrag() const;
+
             //- The drag law and the gas state at n [31]-[33] of the drag
             //  per parcel in the vector kernels
             simdKernels::dragInputs kernelDrag
@@ -306,7 +316,8 @@ private:
 
             //- Segment of x~ [24] and hat weight of m parcels in the
             //  vector kernels, without the drag: the passes after
-            //  draggedSums, which take the D_p it kept (parcelD_)
+            //  draggedSums, which take the D_p it kept (parcelD_) or form
+            //  it again at that segment and weight
             void locateKept
             (
                 const fusedParcelKernel& kernel,
@@ -406,7 +417,7 @@ private:
             void completeWeightSums(parcelSums& sums) const;
 
             //- twoPassMove in the vector kernels (perParcelDrag_), with the
-            //  D of draggedSums
+            //  D of draggedSums (kept, or formed again: moveFormsDrag)
             void draggedMove
             (
                 const columnGas& gas,

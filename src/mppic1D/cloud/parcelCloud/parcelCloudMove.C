@@ -174,15 +174,26 @@ void Foam::mppic1D::parcelCloud::draggedMove
     const bool interp = forcing.interpolated;
     const simdKernels& kernels = simdKernels::active();
     const fusedParcelKernel kernel(column_);
+    const bool formD = moveFormsDrag();
+    const simdKernels::dragInputs law = kernelDrag(gas, dt);
     const simdKernels::draggedMove in
     {
         forcing.acc.cdata(),
         interp ? forcing.accLo.cdata() : nullptr,
         interp ? forcing.accHi.cdata() : nullptr,
-        forcing.uGas.cdata(), dt, restitution_, drag_->active()
+        forcing.uGas.cdata(), dt, restitution_, drag_->active(),
+        formD ? &law : nullptr
     };
 
-    const scalar* D = parcelD_.cdata();
+    // The D of draggedSums: kept, or formed again of the radii as stored
+    // (those of the species, or the one all parcels share)
+    const scalar* D = formD ? nullptr : parcelD_.cdata();
+    float r[chunkSize];
+    const bool radii = formD && !law.oneRadius;
+    if (formD && law.oneRadius)
+    {
+        parcels_.radii(0, 1, r);
+    }
 
     padTheta_ = 0;
     thetaRunSum thetaNew(padTheta_);
@@ -203,8 +214,9 @@ void Foam::mppic1D::parcelCloud::draggedMove
         label kNewRange[2];
         kernels.moveDragged
         (
-            kernel.uniform(), m, x + p0, v + p0, seg, w, D + p0, in, kNew,
-            wNew, kNewRange, vMax
+            kernel.uniform(), m, x + p0, v + p0, seg, w,
+            D ? D + p0 : nullptr, radii ? parcels_.radii(p0, m, r) : r, in,
+            kNew, wNew, kNewRange, vMax
         );
 
         // theta^{n+1} [23] for the next step

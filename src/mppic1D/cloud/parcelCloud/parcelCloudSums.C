@@ -37,6 +37,14 @@ Description
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+bool Foam::mppic1D::parcelCloud::moveFormsDrag() const
+{
+    return
+        perParcelDrag_ && drag_->active() && interpolatedEps_
+     && !drag_->law().f2 && !parcels_.radiusPerParcel();
+}
+
+
 Foam::mppic1D::simdKernels::dragInputs
 Foam::mppic1D::parcelCloud::kernelDrag
 (
@@ -375,11 +383,14 @@ void Foam::mppic1D::parcelCloud::draggedSums
     {
         startWeightSums(sums);
     }
-    parcelD_.setSize(parcels_.size());
+    // D kept for the move, unless the move forms it again
+    const bool keep = !moveFormsDrag();
+    parcelD_.setSize(keep ? parcels_.size() : 0);
 
     kernelSums
     (
-        gas, dt, weights, beta, face, padTheta_.data(), parcelD_.data()
+        gas, dt, weights, beta, face, padTheta_.data(),
+        keep ? parcelD_.data() : nullptr
     );
 
     completeSums(dt, sums);

@@ -114,6 +114,12 @@ struct simdKernels
         const scalar* uGas;
         scalar dt, e;
         bool drag;
+
+        //- The drag law of the sums where the move forms D again (no Re
+        //  term: D_s times the factor of the cell, or of the cells at the
+        //  weight of x~, dragSums' operations in their order); null: D
+        //  given
+        const dragInputs* law;
     };
 
     //- Name of the path (MPPIC_SIMD) and scalars a register
@@ -177,15 +183,17 @@ struct simdKernels
         const float* r, const dragInputs&, label* k, scalar* w, scalar* D
     );
 
-    //- On a uniform column, [35] with the D of x~ (segment k, weight w)
-    //  and [19] of m parcels, reflected at the walls; the segment and
-    //  weight of x^{n+1}, the range kNewRange of those segments and the
-    //  largest |v^{n+1}| so far in eight lanes
+    //- On a uniform column, [35] with the D of x~ (segment k, weight w:
+    //  D given, or with draggedMove::law formed of the radii r as stored,
+    //  r[0] alone where the parcels share one) and [19] of m parcels,
+    //  reflected at the walls; the segment and weight of x^{n+1}, the
+    //  range kNewRange of those segments and the largest |v^{n+1}| so far
+    //  in eight lanes
     void (*moveDragged)
     (
         const column&, const label m, scalar* x, scalar* v, const label* k,
-        const scalar* w, const scalar* D, const draggedMove&, label* kNew,
-        scalar* wNew, label kNewRange[2], scalar* vMax
+        const scalar* w, const scalar* D, const float* r, const draggedMove&,
+        label* kNew, scalar* wNew, label kNewRange[2], scalar* vMax
     );
 
     //- The sums of m > 0 parcels of the drag per parcel on a uniform

@@ -1053,6 +1053,7 @@ void moveDragged
     const label* __restrict__ k,
     const scalar* __restrict__ w,
     const scalar* __restrict__ D,
+    const float* __restrict__ r,
     const simdKernels::draggedMove& in,
     label* __restrict__ kNew,
     scalar* __restrict__ wNew,
@@ -1064,13 +1065,32 @@ void moveDragged
     {
         return;
     }
-    if (in.drag)
+    if (in.drag && !in.law)
     {
         prefetchNext(D, 0, m);
     }
     label kMin, kMax;
     segmentRange(m, k, kMin, kMax);
     const bool few = kMax - kMin <= 1;
+
+    // D of the sums formed again, without the Re term and with the void
+    // fraction interpolated (lawLoop: the bits of laneDragSums and
+    // provisional), from the segment and weight of x~
+    scalar formed[fusedParcelKernel::maxChunk];
+    if (in.drag && in.law)
+    {
+        const simdKernels::dragInputs& law = *in.law;
+        const bool perRadius = law.law.perRadius && !law.oneRadius;
+        #define callLawLoop(Few, PerRadius)                                  \
+            lawLoop<Few, PerRadius, false, true>                             \
+            (m, v, r, k, w, kMin, col.N, law, formed)
+        if (few && perRadius) callLawLoop(true, true);
+        else if (few) callLawLoop(true, false);
+        else if (perRadius) callLawLoop(false, true);
+        else callLawLoop(false, false);
+        #undef callLawLoop
+        D = formed;
+    }
 
     #define callMoveDraggedLoop(Few, Drag, Interp)                           \
         moveDraggedLoop<Few, Drag, Interp>(m, x, v, k, w, D, kMin, col, in)
