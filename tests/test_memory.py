@@ -8,6 +8,9 @@ theta 0.2, two steps, binary writes of the initial state only):
 - sets of one species with different nParticle: nParticle per parcel (26
   bytes), and with radiusRange the radius too and the drag per parcel,
   whose D the sums keep for the move (38);
+- one set with dragVoidFraction interpolated (the drag per parcel without
+  the Re term, one radius a species): the move forms D again, none is
+  kept (18 bytes);
 - in each case the slope within 1 byte of the figure the log names (the
   arrays are the only memory that grows with the parcels: 17.9-18.1
   measured for 18).
@@ -38,8 +41,9 @@ def peak_rss(case, log):
     return usage.ru_maxrss*1024, out
 
 
-def prepare(name, n, sets):
-    """Granular sedimentation with n parcels in the given sets."""
+def prepare(name, n, sets, cloud=None):
+    """Granular sedimentation with n parcels in the given sets (and the
+    cloudProperties entries cloud)."""
     case = testlib.copy_case("granularSedimentation", name)
     testlib.paper_coupling(case)
     ctrl = os.path.join(case, "system", "controlDict")
@@ -59,6 +63,8 @@ def prepare(name, n, sets):
                   "injection\n{\n%s}" % sets(n), text)
     with open(cp, "w") as f:
         f.write(text)
+    if cloud:
+        testlib.add_entries(cp, cloud)
     testlib.run(case, "blockMesh")
     return case
 
@@ -80,17 +86,20 @@ def two_sets(extra):
 
 
 def main():
-    cases = (("uniform", one_set, 18, "nParticle per species, radius per"
-              " species"),
-             ("number", two_sets(""), 26, "nParticle per parcel, radius per"
-              " species"),
-             ("radius", two_sets("radiusRange (8e-4 1.2e-3); "), 38,
+    interpolated = {"dragVoidFraction": "interpolated"}
+    cases = (("uniform", one_set, None, 18, "nParticle per species, radius"
+              " per species"),
+             ("number", two_sets(""), None, 26, "nParticle per parcel,"
+              " radius per species"),
+             ("radius", two_sets("radiusRange (8e-4 1.2e-3); "), None, 38,
               "nParticle per parcel, radius per parcel, the drag kept for"
-              " the move"))
-    for tag, sets, stored, words in cases:
+              " the move"),
+             ("interpolated", one_set, interpolated, 18, "nParticle per"
+              " species, radius per species"))
+    for tag, sets, cloud, stored, words in cases:
         rss, logs = [], []
         for n in SIZES:
-            case = prepare("memory_%s_%d" % (tag, n), n, sets)
+            case = prepare("memory_%s_%d" % (tag, n), n, sets, cloud)
             r, out = peak_rss(case, "log.mppicDenseFoam")
             rss.append(r)
             logs.append(out)
@@ -98,12 +107,16 @@ def main():
         expected = "Parcel storage: %d bytes a parcel (%s)" % (stored, words)
         check("memory.%s.log" % tag, all(expected in o for o in logs),
               "(the log says '%s')" % expected)
+        if cloud:
+            perParcel = "Parcel pass: fused kernels, drag per parcel"
+            check("memory.%s.pass" % tag, all(perParcel in o for o in logs),
+                  "(the log says '%s')" % perParcel)
         check("memory.%s.slope" % tag, abs(slope - stored) <= 1
-              and (tag != "uniform" or slope <= 24),
+              and (stored > 18 or slope <= 24),
               "(peak RSS %.1f and %.1f MB at %d and %d parcels: %.2f bytes"
               " a parcel, %d stored%s)"
               % (rss[0]/2**20, rss[1]/2**20, SIZES[0], SIZES[1], slope,
-                 stored, "; at most 24" if tag == "uniform" else ""))
+                 stored, "; at most 24" if stored == 18 else ""))
     testlib.finish()
 
 

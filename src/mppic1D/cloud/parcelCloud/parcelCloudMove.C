@@ -20,8 +20,9 @@ Description
     theta^{n+1} [23]. Parcels beyond an end they leave through (section
     4.5) are removed and counted. draggedMove is the same update in the
     vector kernels (simdKernels::moveDragged), for the drag per parcel
-    (section 6.2), with the D that draggedSums kept. Equation numbers [n]
-    are those of Andrews & O'Rourke (1996).
+    (section 6.2), with the D that draggedSums kept or formed again
+    (moveFormsDrag). Equation numbers [n] are those of Andrews & O'Rourke
+    (1996).
 
 \*---------------------------------------------------------------------------*/
 

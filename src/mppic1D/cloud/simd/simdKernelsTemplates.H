@@ -47,7 +47,9 @@ Description
     parcelForcing::faceWeights, too) to their lanes in one loop of
     registers (laneSumsLoop, D kept); with it, and for other chunks, provisional locates x~ and evaluates D
     per parcel, and dragSums forms the terms and their lanes. moveDragged
-    moves the chunk with the kept D. Those are loops that the compiler
+    moves the chunk with the kept D, or without the Re term, with the void
+    fraction interpolated and radii per species forms D again
+    (interpolatedLawLoop: lawLoop's operations, none kept). Those are loops that the compiler
     vectorises: the table entries of a chunk in one or two segments are
     selected from registers, the others read one by one. The operations are those of parcelCloud's two passes in their
     order, but for Re^(2/3) (dragLaw::twoThirdsPower); elementwise, so
@@ -766,6 +768,30 @@ mppic1D_lane scalar lawD
 }
 
 
+// A factor (f1, f2) of dragVoidFraction interpolated: the entries of the
+// segment's cells k, k + 1 at weight w (entry: selected from those of
+// cells kMin .. kMin + 2, t0 .. t2, with Few)
+template<bool Few>
+mppic1D_lane scalar interpolatedFactor
+(
+    const scalar* __restrict__ t,
+    const label k,
+    const scalar w,
+    const label kMin,
+    const scalar t0,
+    const scalar t1,
+    const scalar t2
+)
+{
+    return
+        dragLaw::interpolated
+        (
+            entry<Few>(t, k, kMin, t0, t1, t2),
+            entry<Few>(t, k + 1, kMin, t0, t1, t2), w
+        );
+}
+
+
 // D of m parcels of segments k, weights w (x~) whose segments lie in
 // kMin .. kMin + 1 (Few) or anywhere; the void-fraction factors of the
 // upwind cell [33], or interpolated between the segment's cells (InterpEps)
@@ -818,20 +844,11 @@ mppic1D_lane void lawLoop
         {
             const scalar wj = w[j];
             F1[j] =
-                f1
-              ? dragLaw::interpolated
-                (
-                    entry<Few>(f1, kj, kMin, f10, f11, f12),
-                    entry<Few>(f1, kj + 1, kMin, f10, f11, f12), wj
-                )
+                f1 ? interpolatedFactor<Few>(f1, kj, wj, kMin, f10, f11, f12)
               : 1;
             F2[j] =
                 Reynolds
-              ? dragLaw::interpolated
-                (
-                    entry<Few>(f2, kj, kMin, f20, f21, f22),
-                    entry<Few>(f2, kj + 1, kMin, f20, f21, f22), wj
-                )
+              ? interpolatedFactor<Few>(f2, kj, wj, kMin, f20, f21, f22)
               : 0;
         }
         else
@@ -979,6 +996,44 @@ void provisional
 }
 
 
+// D of m parcels as lawLoop forms it without the Re term and with the
+// void fraction interpolated (the move's D formed again: one loop, no
+// entries of the Re term), of the radii r (PerRadius) or the shared D_s
+template<bool Few, bool PerRadius>
+mppic1D_lane void interpolatedLawLoop
+(
+    const label m,
+    const float* __restrict__ r,
+    const label* __restrict__ k,
+    const scalar* __restrict__ w,
+    const label kMin,
+    const label N,
+    const dragLaw& law,
+    scalar* __restrict__ D
+)
+{
+    const scalar Ds0 =
+        law.perRadius ? dragLaw::stokesRate(law.c, r[0]) : law.c;
+    const scalar* __restrict__ f1 = law.f1;
+    const label c1 = kMin + 1 < N + 1 ? kMin + 1 : N + 1;
+    const label c2 = kMin + 2 < N + 1 ? kMin + 2 : N + 1;
+    const scalar f10 = f1 ? f1[kMin] : 1, f11 = f1 ? f1[c1] : 1;
+    const scalar f12 = f1 ? f1[c2] : 1;
+    #pragma GCC ivdep
+    for (label j = 0; j < m; ++j)
+    {
+        const scalar F1 =
+            f1 ? interpolatedFactor<Few>(f1, k[j], w[j], kMin, f10, f11, f12)
+          : 1;
+        D[j] =
+            lawD<PerRadius, false>
+            (
+                law, Ds0, r[PerRadius ? j : 0], 0, 0, F1, 0, 0, 0, 0
+            );
+    }
+}
+
+
 // [35] with the D of x~ and [19], as parcelCloud::twoPassMove: the stress
 // acceleration interpolated within the segment where asked, [35] coded
 // with 1/(1 + dt D) and dt D/(1 + dt D) (D = 1e20 stays finite), and the
@@ -1074,16 +1129,16 @@ void moveDragged
     const bool few = kMax - kMin <= 1;
 
     // D of the sums formed again, without the Re term and with the void
-    // fraction interpolated (lawLoop: the bits of laneDragSums and
-    // provisional), from the segment and weight of x~
+    // fraction interpolated (interpolatedLawLoop: the bits of lawLoop and
+    // laneDragSums), from the segment and weight of x~
     scalar formed[fusedParcelKernel::maxChunk];
     if (in.drag && in.law)
     {
         const simdKernels::dragInputs& law = *in.law;
         const bool perRadius = law.law.perRadius && !law.oneRadius;
         #define callLawLoop(Few, PerRadius)                                  \
-            lawLoop<Few, PerRadius, false, true>                             \
-            (m, v, r, k, w, kMin, col.N, law, formed)
+            interpolatedLawLoop<Few, PerRadius>                              \
+            (m, r, k, w, kMin, col.N, law.law, formed)
         if (few && perRadius) callLawLoop(true, true);
         else if (few) callLawLoop(true, false);
         else if (perRadius) callLawLoop(false, true);
