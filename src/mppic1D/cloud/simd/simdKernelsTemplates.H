@@ -1019,17 +1019,48 @@ mppic1D_lane void interpolatedLawLoop
     const label c2 = kMin + 2 < N + 1 ? kMin + 2 : N + 1;
     const scalar f10 = f1 ? f1[kMin] : 1, f11 = f1 ? f1[c1] : 1;
     const scalar f12 = f1 ? f1[c2] : 1;
-    #pragma GCC ivdep
-    for (label j = 0; j < m; ++j)
+    auto formed = [&](const label j, const scalar F1)
     {
-        const scalar F1 =
-            f1 ? interpolatedFactor<Few>(f1, k[j], w[j], kMin, f10, f11, f12)
-          : 1;
-        D[j] =
+        return
             lawD<PerRadius, false>
             (
                 law, Ds0, r[PerRadius ? j : 0], 0, 0, F1, 0, 0, 0, 0
             );
+    };
+    if (!f1)
+    {
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
+        {
+            D[j] = formed(j, 1);
+        }
+    }
+    else if (Few)
+    {
+        // Segment kMin or kMin + 1: the entries of entry<Few> by one test
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
+        {
+            const bool up = k[j] != kMin;
+            D[j] =
+                formed
+                (
+                    j,
+                    dragLaw::interpolated(up ? f11 : f10, up ? f12 : f11, w[j])
+                );
+        }
+    }
+    else
+    {
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
+        {
+            D[j] =
+                formed
+                (
+                    j, interpolatedFactor<false>(f1, k[j], w[j], kMin, 0, 0, 0)
+                );
+        }
     }
 }
 
