@@ -49,8 +49,8 @@ Description
     per parcel, and dragSums forms the terms and their lanes. moveDragged
     moves the chunk with the kept D, or without the Re term, with the void
     fraction interpolated and radii per species forms D again
-    (interpolatedLawLoop: lawLoop's operations, none kept). Those are loops that the compiler
-    vectorises: the table entries of a chunk in one or two segments are
+    (interpolatedLawLoop: lawLoop's operations, none kept). Those are
+    loops that the compiler vectorises: the table entries of a chunk in one or two segments are
     selected from registers, the others read one by one. The operations are those of parcelCloud's two passes in their
     order, but for Re^(2/3) (dragLaw::twoThirdsPower); elementwise, so
     every path gives the same bits.
