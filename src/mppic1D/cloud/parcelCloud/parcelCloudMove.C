@@ -20,8 +20,9 @@ Description
     theta^{n+1} [23]. Parcels beyond an end they leave through (section
     4.5) are removed and counted. draggedMove is the same update in the
     vector kernels (simdKernels::moveDragged), for the drag per parcel
-    (section 6.2), with the D that draggedSums kept. Equation numbers [n]
-    are those of Andrews & O'Rourke (1996).
+    (section 6.2), with the D that draggedSums kept or formed again
+    (moveFormsDrag). Equation numbers [n] are those of Andrews & O'Rourke
+    (1996).
 
 \*---------------------------------------------------------------------------*/
 
@@ -174,15 +175,26 @@ void Foam::mppic1D::parcelCloud::draggedMove
     const bool interp = forcing.interpolated;
     const simdKernels& kernels = simdKernels::active();
     const fusedParcelKernel kernel(column_);
+    const bool formD = moveFormsDrag();
+    const simdKernels::dragInputs law = kernelDrag(gas, dt);
     const simdKernels::draggedMove in
     {
         forcing.acc.cdata(),
         interp ? forcing.accLo.cdata() : nullptr,
         interp ? forcing.accHi.cdata() : nullptr,
-        forcing.uGas.cdata(), dt, restitution_, drag_->active()
+        forcing.uGas.cdata(), dt, restitution_, drag_->active(),
+        formD ? &law : nullptr
     };
 
-    const scalar* D = parcelD_.cdata();
+    // The D of draggedSums: kept, or formed again of the radii as stored
+    // (those of the species, or the one all parcels share)
+    const scalar* D = formD ? nullptr : parcelD_.cdata();
+    float r[chunkSize];
+    const bool radii = formD && !law.oneRadius;
+    if (formD && law.oneRadius)
+    {
+        parcels_.radii(0, 1, r);
+    }
 
     padTheta_ = 0;
     thetaRunSum thetaNew(padTheta_);
@@ -203,8 +215,9 @@ void Foam::mppic1D::parcelCloud::draggedMove
         label kNewRange[2];
         kernels.moveDragged
         (
-            kernel.uniform(), m, x + p0, v + p0, seg, w, D + p0, in, kNew,
-            wNew, kNewRange, vMax
+            kernel.uniform(), m, x + p0, v + p0, seg, w,
+            D ? D + p0 : nullptr, radii ? parcels_.radii(p0, m, r) : r, in,
+            kNew, wNew, kNewRange, vMax
         );
 
         // theta^{n+1} [23] for the next step
