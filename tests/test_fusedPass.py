@@ -155,10 +155,7 @@ def reason(sizes, expect):
     """The tertiary mixture runs a few steps; its log says why the drag is
     per parcel."""
     case = testlib.copy_case("tertiarySettling", "tertiary_" + sizes)
-    # the paper's coupling, appended as text: foamDictionary cannot edit
-    # this file's $variable entries without expanding them
-    with open(os.path.join(case, "constant", "cloudProperties"), "a") as f:
-        f.write("\nstressInterpolation face;\n")
+    testlib.paper_coupling(case)
     testlib.set_selectors(os.path.join(case, "constant", "cloudProperties"),
                           {"sizes": sizes})
     set_entries(os.path.join(case, "system", "controlDict"),

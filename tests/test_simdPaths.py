@@ -96,7 +96,7 @@ def paper(edit):
     per species and cell, the fused pass and its kernels."""
     def edited(cp):
         edit(cp)
-        testlib.add_entries(cp, {"stressInterpolation": "face"})
+        testlib.paper_coupling(os.path.dirname(os.path.dirname(cp)))
     return edited
 
 

@@ -47,9 +47,11 @@ def paper_coupling(case):
     (stressInterpolation face, whose default dragVoidFraction is upwind):
     the drag per species and cell, hence the fused pass, for the tests of
     that pass and its kernels; the default coupling (conservative with the
-    interpolated drag void fraction) takes the per-parcel drag kernels."""
-    add_entries(os.path.join(case, "constant", "cloudProperties"),
-                {"stressInterpolation": "face"})
+    interpolated drag void fraction) takes the per-parcel drag kernels.
+    Appended as text: foamDictionary cannot edit a file with $variable
+    entries (the tertiary tutorial's) without expanding it."""
+    with open(os.path.join(case, "constant", "cloudProperties"), "a") as f:
+        f.write("\nstressInterpolation face;\n")
 
 
 def run(case, *cmd, log=None, check_rc=True):
