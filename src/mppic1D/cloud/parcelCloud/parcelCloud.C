@@ -32,14 +32,13 @@ Description
 
 bool Foam::mppic1D::parcelCloud::readDragVoidFraction
 (
-    const dictionary& cloudDict,
-    const word& byDefault
+    const dictionary& cloudDict
 )
 {
     // upwind: the paper's [33], the void fraction of the cell the parcel
     // moves into; interpolated: between the two cells of its segment with
     // the hat weights of x~ (doc/scheme.md 3.2)
-    const word v = cloudDict.getOrDefault<word>("dragVoidFraction", byDefault);
+    const word v = cloudDict.getOrDefault<word>("dragVoidFraction", "upwind");
     if (v != "upwind" && v != "interpolated")
     {
         FatalIOErrorInFunction(cloudDict)
@@ -60,8 +59,7 @@ Foam::mppic1D::parcelCloud::parcelCloud
     const dictionary& cloudDict,
     const dictionary& gasDict,
     const columnEnds& ends,
-    const scalar gx,
-    const word& dragVoidFractionDefault
+    const scalar gx
 )
 :
     column_(column),
@@ -91,13 +89,7 @@ Foam::mppic1D::parcelCloud::parcelCloud
     drag_(dragModel::New(cloudDict.subDict("drag"), gasDict, rhoS_)),
     stress_(solidsStressModel::New(cloudDict.subDict("solidsStress"))),
     damping_(dampingModel::New(cloudDict)),
-    interpolatedEps_
-    (
-        readDragVoidFraction
-        (
-            cloudDict, stress_->active() ? dragVoidFractionDefault : "upwind"
-        )
-    ),
+    interpolatedEps_(readDragVoidFraction(cloudDict)),
     parcels_(species_.size()),
     theta_(column.nCells(), Zero),
     maxParcelSpeed_(GREAT),

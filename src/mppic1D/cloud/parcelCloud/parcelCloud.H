@@ -147,14 +147,9 @@ private:
         autoPtr<solidsStressModel> stress_;
         autoPtr<dampingModel> damping_;
 
-        //- dragVoidFraction of cloudDict (FatalIOError on another value);
-        //  without a solids stress the default is upwind whatever the
-        //  coupling asks (it couples nothing)
-        static bool readDragVoidFraction
-        (
-            const dictionary& cloudDict,
-            const word& byDefault
-        );
+        //- dragVoidFraction of cloudDict, default upwind (FatalIOError on
+        //  another value)
+        static bool readDragVoidFraction(const dictionary& cloudDict);
 
         //- dragVoidFraction interpolated: the drag's void-fraction factors
         //  at x~ interpolated between the cells of its segment (hat
@@ -479,8 +474,7 @@ public:
             const dictionary& cloudDict,
             const dictionary& gasDict,
             const columnEnds& ends,
-            const scalar gx,
-            const word& dragVoidFractionDefault
+            const scalar gx
         );
 
         parcelCloud(const parcelCloud&) = delete;

@@ -608,7 +608,7 @@ void Foam::mppic1D::gridSystem::backSubstitute
             aS[j] =
                -(tauTilde_[j] - tauTilde_[j - 1])/h[j]*invThetaStar_[j]/rhoS;
         }
-        interpolation.addStressForce(N, aS, theta, forcing);
+        interpolation.addStressForce(N, aS, theta, response_, forcing);
     }
 
     // The stress force interpolated within the segments (section 5.2)
@@ -701,7 +701,11 @@ void Foam::mppic1D::gridSystem::solve
         perParcel_ = interpolation.perParcel(stress);
         if (perParcel_)
         {
-            interpolation.faceShares(N, sums, theta, shareV_, shareB_);
+            interpolation.responses(column_, sums, dt, response_);
+            interpolation.faceShares
+            (
+                N, sums, theta, response_, shareV_, shareB_
+            );
         }
         interpolation.inverseThetaStar
         (

@@ -159,9 +159,11 @@ class gridSystem
             //- Whether the weights follow the parcels (conservative), and
             //  then, per segment, the volume and the drag-weighted volume
             //  of its parcels that feel each of its three faces
-            //  (stressInterpolation::faceShares)
+            //  (stressInterpolation::faceShares) and its filter response
+            //  (stressInterpolation::responses)
             bool perParcel_;
             List<FixedList<scalar, 3>> shareV_, shareB_;
+            scalarField response_;
 
             //- Face fluxes linear in the cells k-2 .. k+1 of face k:
             //  M = m0 + sum_c mW_c & X_{k+c}, Q = q0 + sum_c qW_c & X_{k+c}

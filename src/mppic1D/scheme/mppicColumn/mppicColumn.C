@@ -292,8 +292,7 @@ Foam::mppic1D::mppicColumn::mppicColumn(const fvMesh& mesh)
     stressInterpolation_(cloudDict_),
     cloud_
     (
-        column_, cloudDict_, gas_.dict(), gas_.ends(), axialGravity(column_),
-        stressInterpolation_.dragVoidFractionDefault()
+        column_, cloudDict_, gas_.dict(), gas_.ends(), axialGravity(column_)
     ),
     grid_(column_, cloudDict_),
     fields_(column_, cloud_),

@@ -40,7 +40,7 @@ Foam::mppic1D::stressInterpolation::method
 Foam::mppic1D::stressInterpolation::read(const dictionary& dict)
 {
     const word name =
-        dict.getOrDefault<word>("stressInterpolation", "face");
+        dict.getOrDefault<word>("stressInterpolation", "conservative");
     if (!methodNames.found(name))
     {
         FatalIOErrorInFunction(dict)
@@ -64,7 +64,9 @@ Foam::mppic1D::stressInterpolation::stressInterpolation
     filterResponse_(1),
     selfForceCap_(0),
     narrowWeight_(1),
-    diluteRange_{1, 1}
+    diluteRange_{1, 1},
+    streamingResponse_(1),
+    streamingRange_{GREAT, GREAT}
 {
     if (method_ == method::filtered)
     {
@@ -84,23 +86,38 @@ Foam::mppic1D::stressInterpolation::stressInterpolation
         checkKeywords
         (
             coeffs,
-            {"narrowWeight", "diluteBelow", "denseAbove", "filterResponse"}
+            {
+                "narrowWeight", "diluteBelow", "denseAbove", "filterResponse",
+                "streamingResponse", "streamingBelow", "streamingAbove"
+            }
         );
         filterResponse_ =
-            getInRangeOrDefault(coeffs, "filterResponse", 0.1, 0, 1);
+            getInRangeOrDefault(coeffs, "filterResponse", 0.9, 0, 1);
+        streamingResponse_ =
+            getInRangeOrDefault(coeffs, "streamingResponse", 0.1, 0, 1);
         narrowWeight_ =
             getInRangeOrDefault(coeffs, "narrowWeight", 0.5, 0, 1);
         diluteRange_[0] =
             getInRangeOrDefault(coeffs, "diluteBelow", 0.02, 0, 1);
         diluteRange_[1] =
-            getInRangeOrDefault(coeffs, "denseAbove", 0.05, 0, 1);
-        if (!(diluteRange_[1] > diluteRange_[0]))
+            getInRangeOrDefault(coeffs, "denseAbove", 0.1, 0, 1);
+        streamingRange_[0] =
+            getInRangeOrDefault(coeffs, "streamingBelow", 0.1, 0, GREAT);
+        streamingRange_[1] =
+            getInRangeOrDefault(coeffs, "streamingAbove", 0.2, 0, GREAT);
+        // Each range's upper end above its lower one
+        auto ordered = [&coeffs](const scalar r[2], const char* lo, const char* hi)
         {
-            FatalIOErrorInFunction(coeffs)
-                << "denseAbove " << diluteRange_[1] << " in "
-                << coeffs.name() << " must be above diluteBelow "
-                << diluteRange_[0] << nl << exit(FatalIOError);
-        }
+            if (!(r[1] > r[0]))
+            {
+                FatalIOErrorInFunction(coeffs)
+                    << hi << " " << r[1] << " in " << coeffs.name()
+                    << " must be above " << lo << " " << r[0] << nl
+                    << exit(FatalIOError);
+            }
+        };
+        ordered(diluteRange_, "diluteBelow", "denseAbove");
+        ordered(streamingRange_, "streamingBelow", "streamingAbove");
     }
 }
 
@@ -169,12 +186,12 @@ void Foam::mppic1D::stressInterpolation::segmentWeights
 (
     const label k,
     const label N,
-    scalar w[3]
+    scalar w[3],
+    const scalar g
 ) const
 {
     // A weight on a face beyond the first or last interior face goes to
     // that face, so the weights of every segment add up to 1
-    const scalar g = filterResponse_;
     const scalar w3[3] = {0.25*(1 - g), 0.5*(1 + g), 0.25*(1 - g)};
     w[0] = w[1] = w[2] = 0;
     for (label o = -1; o <= 1; ++o)
@@ -185,11 +202,53 @@ void Foam::mppic1D::stressInterpolation::segmentWeights
 }
 
 
+void Foam::mppic1D::stressInterpolation::responses
+(
+    const columnMesh& column,
+    const parcelSums& sums,
+    const scalar dt,
+    scalarField& response
+) const
+{
+    // doc/scheme.md 5.2.3. A parcel settling through a cell checkerboard of
+    // stress meets a force that jumps at every cell centre and takes its
+    // drag relaxation time 1/D to follow it, travelling l = |v|/D
+    // meanwhile: where l is a good part of a segment (fine grids), the
+    // density each segment passes on lags towards its lower end, the cell
+    // that is denser already, and the checkerboard grows unless the filter
+    // spreads the force (g small). Beds, at rest or slow, keep g close to
+    // 1: a single cell's compression is resisted nearly as by the face
+    // force. From the segment's sums: R = sum vol b, Dr = sum vol D b,
+    // Dv = sum vol D b v, so that |v|_D/D_R = |Dv| R/Dr^2 and dt D_R =
+    // dt Dr/R; where dt D >= 1 the backward-Euler step damps the mode
+    // itself (measured, 5.2.3), and the share fades out from dt D = 1/2
+    const label N = column.nCells();
+    const scalarField& h = column.h();
+    const scalarField& R = sums.volumeB;
+    const scalarField& Dr = sums.volumeDB;
+    const scalarField& Dv = sums.momentumDB;
+    const scalar lo = streamingRange_[0], hi = streamingRange_[1];
+    response.setSize(N + 1);
+    response = filterResponse_;
+    for (label k = 1; k < N; ++k)
+    {
+        if (!(Dr[k] > 0) || !(R[k] > 0)) continue;
+        const scalar lh = mag(Dv[k])*R[k]/(Dr[k]*Dr[k]*h[k]);
+        const scalar dtD = dt*Dr[k]/R[k];
+        const scalar share =
+            min(max((lh - lo)/(hi - lo), scalar(0)), scalar(1))
+           *min(max(2*(1 - dtD), scalar(0)), scalar(1));
+        response[k] += (streamingResponse_ - filterResponse_)*share;
+    }
+}
+
+
 void Foam::mppic1D::stressInterpolation::faceShares
 (
     const label N,
     const parcelSums& sums,
     const scalarField& theta,
+    const scalarField& response,
     List<FixedList<scalar, 3>>& shareV,
     List<FixedList<scalar, 3>>& shareB
 ) const
@@ -210,7 +269,7 @@ void Foam::mppic1D::stressInterpolation::faceShares
     for (label k = 1; k < N; ++k)
     {
         scalar sV[3], sB[3];
-        const scalar g = filterResponse_;
+        const scalar g = response[k];
         const scalar w3[3] = {0.25*(1 - g), 0.5*(1 + g), 0.25*(1 - g)};
         for (label o = 0; o < 3; ++o)
         {
@@ -243,6 +302,7 @@ void Foam::mppic1D::stressInterpolation::addStressForce
     const label N,
     const scalarField& aS,
     const scalarField& theta,
+    const scalarField& response,
     parcelForcing& forcing
 ) const
 {
@@ -268,7 +328,7 @@ void Foam::mppic1D::stressInterpolation::addStressForce
     for (label k = 1; k < N; ++k)
     {
         scalar w[3];
-        segmentWeights(k, N, w);
+        segmentWeights(k, N, w, response[k]);
         for (label o = -1; o <= 1; ++o)
         {
             if (w[o + 1] > 0) filt[k] += w[o + 1]*aS[k + o];

@@ -30,12 +30,16 @@ Description
         each over a face volume fraction theta* between the parcels'
         deposit W on that face and the grid mean theta^ of its two cells,
         inside the implicit grid solve (block pentadiagonal; section 5.2.1);
-      - conservative: the filtered weights over the parcels' deposit W on
-        each face alone (theta* = theta_W: the stress force conserves the
-        particles' momentum, and a lone parcel feels none of its own
-        deposit); where the segment's cells are dilute the weights follow
-        each parcel's position, so that the force is continuous along the
-        column and a lone parcel has a place of rest (section 5.2.2).
+      - conservative (the default): the filtered weights over the
+        parcels' deposit W on each face alone (theta* = theta_W: the stress
+        force conserves the particles' momentum, and a lone parcel feels
+        none of its own deposit), g close to 1 (nearly the face force)
+        where the parcels are at rest or slow, g small where they stream
+        through the grid, relaxing to their drag over a good part of a
+        segment (the odd-even mode of a fine grid, section 5.2.3); where
+        the segment's cells are dilute the weights follow each parcel's
+        position, so that the force is continuous along the column and a
+        lone parcel has a place of rest (section 5.2.2).
 
     filtered reads filteredCoeffs (all optional):
     \table
@@ -48,7 +52,13 @@ Description
     conservative reads conservativeCoeffs (all optional):
     \table
         Property       | Description                          | Default
-        filterResponse | g of the weights in dense segments    | 0.1
+        filterResponse | g of the weights where the parcels do not stream | 0.9
+        streamingResponse | g where they stream                 | 0.1
+        streamingBelow | l/h up to which a segment's parcels do not stream:
+                         l = |v|/D, the distance they travel in a drag
+                         relaxation time, h the segment length | 0.1
+        streamingAbove | l/h from which they stream (linear between; the
+                         share fades out as dt D goes from 1/2 to 1) | 0.2
         narrowWeight   | beta in [0, 1]: the position-dependent weights are
                          beta times the narrow hat (linear between the
                          neighbouring faces) plus 1 - beta times the wide
@@ -56,7 +66,7 @@ Description
         diluteBelow    | theta^n of a segment's denser cell up to which its
                          weights are position-dependent alone   | 0.02
         denseAbove     | theta^n from which they are the filtered ones alone
-                         (linear between)                       | 0.05
+                         (linear between)                       | 0.1
     \endtable
 
     With face, an empty segment between occupied ones leaves its two cells
@@ -118,6 +128,11 @@ private:
         //  weights give way to the filtered ones (diluteBelow, denseAbove)
         scalar diluteRange_[2];
 
+        //- conservative: g where the parcels stream, and the range of l/h
+        //  over which they come to (streamingBelow, streamingAbove)
+        scalar streamingResponse_;
+        scalar streamingRange_[2];
+
 
     // Private Member Functions
 
@@ -129,7 +144,7 @@ public:
 
     // Constructors
 
-        //- Read stressInterpolation (default face) of
+        //- Read stressInterpolation (default conservative) of
         //  constant/cloudProperties
         explicit stressInterpolation(const dictionary& cloudDict);
 
@@ -137,14 +152,6 @@ public:
     // Member Functions
 
         method type() const { return method_; }
-
-        //- The default of dragVoidFraction that goes with the method:
-        //  interpolated with conservative (doc/scheme.md 5.2.2), upwind,
-        //  the paper's [33], with the others
-        word dragVoidFractionDefault() const
-        {
-            return method_ == method::conservative ? "interpolated" : "upwind";
-        }
 
         //- True when the stress acceleration varies within the segments
         //  (a stress model, and sparse or linear)
@@ -191,18 +198,31 @@ public:
                /(diluteRange_[1] - diluteRange_[0]);
         }
 
+        //- conservative: the filter response g_k of segment k (1 .. N-1)
+        //  from its parcel sums at x~ and the time step: filterResponse
+        //  where the parcels do not stream, streamingResponse where they
+        //  do (section 5.2.3)
+        void responses
+        (
+            const columnMesh& column,
+            const parcelSums& sums,
+            const scalar dt,
+            scalarField& response
+        ) const;
+
         //- conservative: per segment k (1 .. N-1, 0 and N left 0) and face
         //  k+o (o = -1, 0, 1 at index o + 1), from the parcel sums: the
         //  particle volume of the segment that feels face k+o's stress
         //  acceleration (shareV) and its drag-weighted part sum vol b
-        //  (shareB), folded onto face 1
-        //  and N-1 where they would reach beyond; theta^n per cell gives the
-        //  conservative coupling's diluteShare
+        //  (shareB), folded onto face 1 and N-1 where they would reach
+        //  beyond; theta^n per cell gives the diluteShare, response the
+        //  segments' filter responses
         void faceShares
         (
             const label N,
             const parcelSums& sums,
             const scalarField& theta,
+            const scalarField& response,
             List<FixedList<scalar, 3>>& shareV,
             List<FixedList<scalar, 3>>& shareB
         ) const;
@@ -211,19 +231,32 @@ public:
         //  forcing of every segment (the end half segments 0 and N as
         //  segments 1 and N-1 at their end cell's centre): filtered per
         //  segment, conservative also through accLo and accHi, given theta^n
-        //  per cell (diluteShare)
+        //  per cell (diluteShare) and the segments' filter responses
+        //  (conservative; unused otherwise)
         void addStressForce
         (
             const label N,
             const scalarField& aS,
             const scalarField& theta,
+            const scalarField& response,
             parcelForcing& forcing
         ) const;
 
         //- The weights of segment k (1 .. N-1) on faces k-1, k, k+1:
         //  ((1-g)/4, (1+g)/2, (1-g)/4), those beyond face 1 or N-1 folded
-        //  onto it
-        void segmentWeights(const label k, const label N, scalar w[3]) const;
+        //  onto it; g the filter response (filterResponse by default)
+        void segmentWeights
+        (
+            const label k,
+            const label N,
+            scalar w[3],
+            const scalar g
+        ) const;
+
+        void segmentWeights(const label k, const label N, scalar w[3]) const
+        {
+            segmentWeights(k, N, w, filterResponse_);
+        }
 
         //- filtered: 1/theta* per face (0 at the walls and where both
         //  theta_W and theta^ are 0), from the segment volumes V_k at x~
