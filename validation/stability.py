@@ -308,12 +308,10 @@ boundary
     inj = {}
     for i, s in enumerate(spec["injection"]):
         inj["set%d" % i] = s
-    # The paper's coupling stated (stressInterpolation face, whose default
-    # is dragVoidFraction upwind), so that a row without a coupling of its
-    # own is the paper's scheme whatever the solver's default; the default
-    # coupling has rows of its own (CONSERVATIVE)
+    # A row without a coupling of its own runs the solver's default
+    # (stressInterpolation conservative, dragVoidFraction upwind); the
+    # paper's scheme has rows of its own (PAPER)
     cloud = {"cloudName": "particles", "rho": spec["rho"],
-             "stressInterpolation": "face",
              "species": {k: {"radius": r} for k, r in spec["species"].items()},
              "drag": spec["drag"], "solidsStress": spec["stress"],
              "injection": inj}
@@ -1376,10 +1374,16 @@ def open_end_rows(add):
 CONSERVATIVE = {"stressInterpolation": "conservative",
                 "dragVoidFraction": "interpolated"}
 
+# The paper's scheme: the face force of [35] with the upwind void fraction
+# of [33] (the default until the conservative coupling, doc/scheme.md 5.2)
+PAPER = {"stressInterpolation": "face"}
+
 # Collision damping and other settings on the hard cases (the rows
 # "<name>_<tag>"): tag, description, cloudProperties entries, group.
 # Another setting (e.g. a new default) is one more entry.
 DAMPED = [
+    ("face", "stressInterpolation face (the paper's scheme)", PAPER,
+     "the paper's coupling"),
     ("damped", "damping relaxation (timeScale nonEquilibrium, e 0.9)",
      {"damping": {"type": "relaxation",
                   "timeScale": {"type": "nonEquilibrium", "e": 0.9}}},
