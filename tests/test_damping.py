@@ -275,29 +275,14 @@ def check_single_parcel():
           "(" + "; ".join(c["text"] for c in r) + ")")
 
 
-def mean_ke(case, t):
-    x, v, m = parcel_state(case, t)
-    return 0.5*float(np.sum(m*v*v))/v.size
-
-
 def check_settling_energy():
     spec = sed_spec("sedEnergy", endTime=40, writeInterval=0.5,
                     cloud={"damping": relaxation()})
     case = make(spec)
     rc, _ = solve(case)
-    ts = foamio.times(case)
-    ke = np.array([mean_ke(case, t) for t in ts])
-    peak = int(np.argmax(ke))
-    formed = peak + int(np.argmax(ke[peak:] < 0.01*ke[peak]))
-    ok = rc == 0 and ke[formed] < 0.01*ke[peak]
-    after = ke[formed + 1:]
-    ok = ok and after.size > 0
-    grow = float(np.max(after)/ke[formed]) if ok else float("nan")
-    check("damping.settlingEnergy", ok and grow <= 1.0,
-          "(exit %d; mean KE peak %.3g J at %s s, bed formed at %s s with "
-          "%.3g J; largest later value / that %.4g; at %s s %.3g J)"
-          % (rc, ke[peak], ts[peak], ts[formed], ke[formed], grow, ts[-1],
-             ke[-1]))
+    r = stability.settling_energy(case, spec)[0]
+    check("damping.settlingEnergy", rc == 0 and r["ok"],
+          "(exit %d; %s)" % (rc, r["text"]))
 
 
 def check_restart():

@@ -6,11 +6,12 @@ cell's [33].
   kernels (forced to each instruction-set path) writes files
   byte-identical to the scalar two passes (fusedParcelPass false): without
   the Re term every path evaluates the same elementwise operations;
-- the default stays the paper's: dragVoidFraction upwind written out
-  gives files byte-identical to a case without the keyword; with
-  stressInterpolation conservative the default is interpolated (files
-  byte-identical to the keyword written out), and without a solids stress
-  it is upwind (the fused pass);
+- the default stays the paper's with every coupling: dragVoidFraction
+  upwind written out gives files byte-identical to a case without the
+  keyword, with the default coupling (conservative) and with
+  stressInterpolation face; the log names it (doc/scheme.md 5.2.3: with the
+  default coupling the interpolated void fraction lets the tertiary
+  mixture's sediments over-pack);
 - problem 8 to 60 s: every parcel below 1e-4 m/s, the lone parcels above
   the bed included (no stray allowed: stability.max_speed), the wall-cell
   theta within 0.5% and the theta = 0.35 level within one cell of the
@@ -84,38 +85,18 @@ def paths():
 
 
 def default_unchanged():
-    a = five_seconds("noKeyword", {})
-    b = five_seconds("upwind", {"dragVoidFraction": "upwind"})
-    d = same_tree(a, b)
-    check("dragEps.upwindIsDefault", not d,
-          "%d written files differ from the case without the keyword" % len(d))
-
-
-def default_follows_coupling():
-    """The default goes with the coupling: interpolated with
-    stressInterpolation conservative (doc/scheme.md 5.2.2), upwind without
-    a solids stress whatever the coupling (it couples nothing there); the
-    log names the choice."""
-    cons = {"stressInterpolation": "conservative"}
-    a = five_seconds("consNoKeyword", cons)
-    b = five_seconds("consInterpolated", dict(cons, **INTERP))
-    d = same_tree(a, b)
-    with open(os.path.join(a, "log.mppicDenseFoam")) as f:
-        logged = "dragVoidFraction interpolated" in f.read()
-    check("dragEps.conservativeDefault", not d and logged,
-          "(stressInterpolation conservative alone: %d written files differ "
-          "from the case with dragVoidFraction interpolated; log names it: "
-          "%s)" % (len(d), logged))
-    spec = stability.base_spec(name="noStress", endTime=1, writeInterval=1,
-                               stress={"type": "none"}, cloud=cons)
-    case = stability.make_case(spec, root=ROOT)
-    rc, out, _ = stability.run_solver(case)
-    with open(os.path.join(case, "log.mppicDenseFoam")) as f:
-        log = f.read()
-    check("dragEps.noStressUpwind",
-          rc == 0 and "Parcel pass: fused (one pass" in log,
-          "(exit %d; without a solids stress the conservative coupling's "
-          "default drag void fraction is upwind: the fused pass)" % rc)
+    """upwind by default, with the default coupling and with the paper's
+    face force; the log names the choice."""
+    for tag, cloud in (("", {}), ("Face", {"stressInterpolation": "face"})):
+        a = five_seconds("noKeyword" + tag, cloud)
+        b = five_seconds("upwind" + tag, dict(cloud, dragVoidFraction="upwind"))
+        d = same_tree(a, b)
+        with open(os.path.join(a, "log.mppicDenseFoam")) as f:
+            logged = "dragVoidFraction upwind" in f.read()
+        check("dragEps.upwindIsDefault" + tag, not d and logged,
+              "(%s: %d written files differ from the case with "
+              "dragVoidFraction upwind; log names it: %s)"
+              % (cloud or "default coupling", len(d), logged))
 
 
 def bed():
@@ -132,6 +113,5 @@ if __name__ == "__main__":
     shutil.rmtree(ROOT, ignore_errors=True)
     paths()
     default_unchanged()
-    default_follows_coupling()
     bed()
     testlib.finish()

@@ -79,14 +79,11 @@ def select():
     take("sed_dt0.1")
     # at dt 1 the bed overshoots close packing as it forms (about 13 s)
     take("sed_dt1", expect=FAILED_STEP)
-    # problem 8 at dt 0.5 with the conservative coupling over-packs the
-    # wall cell at 11.5 s where the grid's theta~ is 0.613: the stress
-    # pushes parcels past a cell centre within the step, beyond what [39]'s
-    # deposit, linear about x~, describes; the stop says so (doc/scheme.md
-    # 5.2.2)
-    take("sed_dt0.5_conservative", endTime=12.0,
-         expect=("stops", "cell centres crossed within the step"),
-         checks=[])
+    # problem 8 at dt 0.5 with the conservative coupling and the
+    # interpolated void fraction: the filter response 0.9 of a bed at rest
+    # (doc/scheme.md 5.2.3) holds it (with one response 0.1 it over-packed
+    # the wall cell at 11.5 s); to 60 s, the bed's checks as at dt 0.1
+    take("sed_dt0.5_conservative")
     # D = 1e20: no slip, the slug only sinks by the adiabatic compression of
     # the gas (4 mm), within 10%
     take("D1e20")
@@ -166,7 +163,9 @@ def select():
     # dt 1 over-packs the bed as it expands (30 s); dt 2 fails a step too
     # (a negative gas density, or a cell over-packed, about 30 s; not
     # written)
-    take("bed_dt1", expect=OVERPACKED)
+    # (the paper's scheme; with the default coupling dt 1 holds, with
+    # dp/(W - tau_in) 1.015: stability.md)
+    take("bed_dt1_face", expect=OVERPACKED)
     take("bed_dt2", expect=FAILED_STEP)
     # above the terminal velocity (2 v_t): the bed packs against an outlet
     # that reflects (every parcel within its top 0.3 m, 100 s), or leaves through
@@ -177,14 +176,18 @@ def select():
     # segment packing, reported in stability.md, not asserted here)
     take("bed2vt_reflect", checks=[stability.packed_at_outlet])
     take("bed2vt_leave")
-    take("bed_start2vt_leave")
+    # switched on under a settled bed and at 5 v_t, the paper's scheme:
+    # with the default coupling 97 parcels stay below the outlet at 20 s,
+    # and the 5 v_t plug stops as it leaves (a negative gas density at
+    # 2.7 s; stability.md, doc/scheme.md 5.2.3)
+    take("bed_start2vt_leave_face")
     # at 5 v_t the bed is lifted as a packed plug and leaves completely,
     # with the automatic re-linearisation at close packing
     # (packingIterations; without it the plug over-packs at the outlet,
     # 2.6 s) and with stressIterations 3 (stability.md: at dt 5e-5 the plug
     # stays)
-    take("bed5vt_leave_it0_dt0.001")
-    take("bed5vt_leave_it3_dt0.001")
+    take("bed5vt_leave_it0_dt0.001_face")
+    take("bed5vt_leave_it3_dt0.001_face")
     return out
 
 

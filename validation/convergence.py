@@ -92,6 +92,9 @@ V_T = 0.1           # terminal velocity, for the particle Courant number
 # paper's whatever the tutorial's defaults are; a new default is one more
 # entry here, e.g. ("default", "the tutorial's settings", {}).
 SCHEMES = [
+    ("default", "the default: stressInterpolation conservative (filter "
+     "response 0.9, 0.1 where the parcels stream), dragVoidFraction upwind, "
+     "damping none", {"damping": {"type": "none"}}),
     ("paper", "the paper's scheme: stressInterpolation face, damping none",
      {"stressInterpolation": "face", "damping": {"type": "none"}}),
     ("linear", "stressInterpolation linear, damping none",
@@ -104,9 +107,12 @@ SCHEMES = [
     ("filtered", "stressInterpolation filtered (filterResponse 0.1, "
      "selfForceCap 0.9), damping none",
      {"stressInterpolation": "filtered", "damping": {"type": "none"}}),
-    ("conservative", "stressInterpolation conservative, dragVoidFraction "
-     "interpolated, damping none",
+    ("conservative", "stressInterpolation conservative with one filter "
+     "response 0.1 and denseAbove 0.05, dragVoidFraction interpolated, "
+     "damping none",
      {"stressInterpolation": "conservative", "dragVoidFraction": "interpolated",
+      "conservativeCoeffs": {"filterResponse": 0.1, "streamingResponse": 0.1,
+                             "denseAbove": 0.05},
       "damping": {"type": "none"}}),
 ]
 #: couplings run by the fine and bed sweeps (--schemes; None: all)

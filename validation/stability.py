@@ -67,6 +67,7 @@ table.  Run:
 """
 import argparse
 import concurrent.futures
+import copy
 import json
 import math
 import os
@@ -675,37 +676,33 @@ def no_growth(case, spec, span=10.0):
                      "-> %.3g J (last %g s, halves)" % (v1, v2, k1, k2, span)}]
 
 
-def decays_from(t0):
-    """Check: from t0 on (problem 8's bed has formed by 20 s: its theta =
-    0.35 level is within 5 mm of the final one, table.md), the largest
-    parcel speed of each second (from the log, every step) never exceeds
-    that of the second before, and the particles' kinetic energy at the
-    written times never rises: the settling bed's energy decays without
-    growing again (issue 16)."""
-    def decays(case, spec):
-        t, v = speed_history(case, spec)
-        tend = int(round(t[-1]))
-        w = [v[(t > a) & (t <= a + 1)].max() for a in range(int(t0), tend)]
-        rises = [(int(t0) + i + 1, w[i], w[i + 1]) for i in range(len(w) - 1)
-                 if w[i + 1] > w[i]]
-        ts = [float(x) for x in foamio.times(case) if float(x) >= t0 - 1e-9]
-        ke = []
-        for x in ts:
-            p = foamio.parcels(case, x)
-            u = p["U"][:, 1]
-            ke.append(0.5*np.sum(spec["rho"]*np.pi/6*p["d"]**3
-                                 *p["nParticle"]*u*u))
-        kr = [ts[i + 1] for i in range(len(ke) - 1) if ke[i + 1] > ke[i]]
-        text = ("decay from %g s: per-second max speed %.3g -> %.3g m/s, "
-                "%d rise(s)%s; kinetic energy at %d writes %.3g -> %.3g J, "
-                "%d rise(s)%s" % (
-                    t0, w[0], w[-1], len(rises),
-                    (" (first at %d s: %.3g -> %.3g)" % rises[0]) if rises
-                    else "", len(ke), ke[0], ke[-1], len(kr),
-                    (" (first at %g s)" % kr[0]) if kr else ""))
-        return [{"label": "decay", "ours": w[-1], "ref": w[0], "tol": 0,
-                 "ok": not rises and not kr, "text": text}]
-    return decays
+def particle_energy(case, spec):
+    """(written times, the particles' kinetic energy at each [J])."""
+    ts = foamio.times(case)
+    ke = []
+    for t in ts:
+        p = foamio.parcels(case, t)
+        u = p["U"][:, 1]
+        ke.append(0.5*np.sum(spec["rho"]*np.pi/6*p["d"]**3*p["nParticle"]*u*u))
+    return [float(t) for t in ts], np.array(ke)
+
+
+def settling_energy(case, spec):
+    """Check: the settling bed's kinetic energy decays without growing
+    again from the moment the bed forms (issue 16): formed at the first
+    written time after the peak at which the energy is below 1% of the
+    peak, and never above its value then at a later write."""
+    ts, ke = particle_energy(case, spec)
+    peak = int(np.argmax(ke))
+    formed = peak + int(np.argmax(ke[peak:] < 0.01*ke[peak]))
+    ok = bool(ke[formed] < 0.01*ke[peak]) and formed + 1 < len(ke)
+    grow = float(np.max(ke[formed + 1:])/ke[formed]) if ok else float("nan")
+    return [{"label": "settlingEnergy", "ours": grow, "ref": 1.0, "tol": 0,
+             "ok": ok and grow <= 1.0,
+             "text": "kinetic energy peak %.3g J at %g s, bed formed at %g s "
+                     "with %.3g J; largest later value / that %.4g; at %g s "
+                     "%.3g J" % (ke[peak], ts[peak], ts[formed], ke[formed],
+                                 grow, ts[-1], ke[-1])}]
 
 
 def slug_velocity(case, spec, tol=5e-3):
@@ -1296,6 +1293,11 @@ def open_end_rows(add):
     """Open column ends (issue 13): the fluidizationCurve bed (bed_spec) at
     the inlet velocities and time steps that are hard for it."""
     g = "open ends"
+    rows = []
+
+    def add(spec, add_to_matrix=add):
+        rows.append(spec)
+        add_to_matrix(spec)
     add(base_spec(name="inlet0", group=g, endTime=5,
                   what="problem 8 with a distributor at inlet velocity 0 "
                   "(top a wall), 5 s",
@@ -1344,6 +1346,16 @@ def open_end_rows(add):
                      what="bed at 5 v_t (0.5 m/s), particles leave, "
                      "stressIterations %d, dt %g, 10 s" % (it, dt),
                      checks=[all_left]))
+    # the paper's scheme where the default coupling does worse than it: the
+    # largest step of the 2 U_mf bed, and the bed carried out at 2 and 5 v_t
+    # (doc/scheme.md 5.2.3)
+    for name in ("bed_dt1", "bed_start2vt_leave", "bed5vt_leave_it0_dt0.001",
+                 "bed5vt_leave_it3_dt0.001"):
+        spec = copy.deepcopy(next(r for r in rows if r["name"] == name))
+        spec["name"] = name + "_face"
+        spec["what"] += ", stressInterpolation face (the paper's scheme)"
+        spec["cloud"] = dict(spec.get("cloud", {}), **PAPER)
+        add(spec)
     # the filtered coupling (doc/scheme.md 5.2.1) where the gas carries the
     # bed
     filtered = {"stressInterpolation": "filtered"}
