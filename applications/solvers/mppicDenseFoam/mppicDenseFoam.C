@@ -73,6 +73,9 @@ bool fieldsReadEachStep(const Time& runTime)
 
 int main(int argc, char *argv[])
 {
+    // The log's buffer, before anything is written to it
+    mppic1D::stepLog::bufferOutput();
+
     argList::addNote
     (
         "Transient 1D MP-PIC solver for dense particulate flows"

@@ -18,8 +18,11 @@ License
 #include "stepLog.H"
 #include <csignal>
 #include <cstdio>
+#include <unistd.h>
 
 // * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
+
+const size_t Foam::mppic1D::stepLog::bufferSize = 1 << 16;
 
 const Foam::scalar Foam::mppic1D::stepLog::cpuReadInterval = 0.01;
 const Foam::scalar Foam::mppic1D::stepLog::flushInterval = 1.0;
@@ -50,6 +53,19 @@ extern "C" void flushThenRaise(int sig)
 }
 
 } // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+void Foam::mppic1D::stepLog::bufferOutput()
+{
+    if (!isatty(STDOUT_FILENO))
+    {
+        // (the buffer lives as long as the process: exit() flushes it)
+        static char buffer[bufferSize];
+        std::setvbuf(stdout, buffer, _IOFBF, bufferSize);
+    }
+}
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //

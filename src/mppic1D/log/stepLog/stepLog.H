@@ -88,11 +88,25 @@ public:
 
     // Static Data
 
+        //- Size of the log's buffer when it goes to a file or a pipe [bytes]
+        static const size_t bufferSize;
+
         //- Wall time between readings of the CPU time: a clock tick [s]
         static const scalar cpuReadInterval;
 
         //- Wall time between flushes of the log [s]
         static const scalar flushInterval;
+
+
+    // Static Member Functions
+
+        //- Give the log (C's stdout, which Info writes to through
+        //  std::cout) a buffer of bufferSize when it goes to a file or a
+        //  pipe, in place of one of st_blksize (4 kB): a small column
+        //  writes 4 kB of log in about ten steps, and each such write is
+        //  a system call of microseconds. A terminal keeps its line
+        //  buffering. Call before anything is written to stdout
+        static void bufferOutput();
 
 
     // Constructors
