@@ -41,33 +41,6 @@ Description
 #include "numberFormat.H"
 #include "stepLog.H"
 #include "ReadFields.H"
-#include "timeControlFunctionObject.H"
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-//- Whether a function object may read the fields at a step that is no write
-//  time: any but those that execute and write at write times only
-//  (executeControl and writeControl writeTime, as sets and surfaces can)
-bool fieldsReadEachStep(const Time& runTime)
-{
-    const functionObjectList& functions = runTime.functionObjects();
-    forAll(functions, i)
-    {
-        const functionObjects::timeControl* tc =
-            dynamic_cast<const functionObjects::timeControl*>(&functions[i]);
-        if
-        (
-            !tc
-         || tc->executeControl().control() != timeControl::ocWriteTime
-         || tc->writeControl().control() != timeControl::ocWriteTime
-        )
-        {
-            return true;
-        }
-    }
-    return false;
-}
-
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -129,7 +102,7 @@ int main(int argc, char *argv[])
     {
         if (runTime.timeIndex() == runTime.startTimeIndex() + 1)
         {
-            fieldsEachStep = fieldsReadEachStep(runTime);
+            fieldsEachStep = !runTime.functionsAtWritesOnly();
         }
 
         log.beginStep();

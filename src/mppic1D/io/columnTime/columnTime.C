@@ -18,6 +18,8 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "columnTime.H"
+#include "timeControlFunctionObject.H"
+#include "profiling.H"
 #include <charconv>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -49,6 +51,51 @@ int Foam::mppic1D::columnTime::formatName
     const std::to_chars_result r =
         std::to_chars(buf, buf + size, t, f, precision_);
     return r.ec == std::errc() ? int(r.ptr - buf) : -1;
+}
+
+
+bool Foam::mppic1D::columnTime::functionsAtWritesOnly() const
+{
+    const functionObjectList& functions = functionObjects();
+    forAll(functions, i)
+    {
+        const functionObjects::timeControl* tc =
+            dynamic_cast<const functionObjects::timeControl*>(&functions[i]);
+        if
+        (
+            !tc
+         || tc->executeControl().control() != timeControl::ocWriteTime
+         || tc->writeControl().control() != timeControl::ocWriteTime
+        )
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
+bool Foam::mppic1D::columnTime::run() const
+{
+    // The steps at which Time::run only reads modified files and calls
+    // functionObjectList::execute, whose timeControls then act only at a
+    // write time (the function objects are read at the first step, and
+    // executed and ended at the last)
+    const bool quiet =
+        timeIndex_ != startTimeIndex_ && !subCycling_ && !writeTime()
+     && value() < endTime_ - 0.5*deltaT_ && !profiling::active();
+
+    if (quiet && functionsAtWritesOnly())
+    {
+        const_cast<columnTime&>(*this).readModifiedObjects();
+
+        // (a controlDict read again may have brought other function objects)
+        if (functionsAtWritesOnly())
+        {
+            return true;
+        }
+    }
+    return Time::run();
 }
 
 

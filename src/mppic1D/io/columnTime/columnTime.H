@@ -29,6 +29,15 @@ Description
     write times when two times would share a name, the names it forms
     there, the time directories.
 
+    run() leaves out the function objects' call at a step that is no
+    write time when each of them executes and writes at write times only
+    (executeControl and writeControl writeTime, as the tutorials'
+    singleGraph): Time::run calls functionObjectList::execute after every
+    step, which for each function object forms two strings and profiling
+    triggers and asks its controls, which say no there. At the other
+    steps (the first, write times, the last, with any other function
+    object, with profiling or sub-cycling) run() is Time's.
+
 SourceFiles
     columnTime.C
 
@@ -71,6 +80,15 @@ public:
         //- Write the name of time t (in user time) into buf, as
         //  Time::timeName(t) forms it; return the number of characters
         static int formatName(char* buf, const int size, const scalar t);
+
+        //- True when every function object executes and writes at write
+        //  times only (executeControl and writeControl writeTime, as sets
+        //  and surfaces can): none reads the fields or acts between writes
+        bool functionsAtWritesOnly() const;
+
+        //- As Time::run, without the function objects' call at a step that
+        //  is no write time when they act at write times only
+        virtual bool run() const;
 
         //- Set the time and its index; the name as Time::setTime forms it
         virtual void setTime(const scalar newTime, const label newIndex);
