@@ -59,15 +59,34 @@ void Foam::mppic1D::gasStateModels::adiabaticPerfectGas::correct
     scalarField& dpdtheta
 ) const
 {
-    forAll(a, i)
+    // Three loops: the divisions in loops of their own, which the
+    // compiler vectorises, apart from the calls of log and exp (a loop
+    // with calls keeps its divisions scalar, a chain after each call)
+    const label n = a.size();
+    const scalar* __restrict__ aP = a.cdata();
+    const scalar* __restrict__ thetaP = theta.cdata();
+    scalar* __restrict__ pP = p.data();
+    scalar* __restrict__ dpdaP = dpda.data();
+    scalar* __restrict__ dpdthetaP = dpdtheta.data();
+
+    // rho/rhoRef
+    for (label i = 0; i < n; ++i)
     {
-        const scalar eps = 1 - theta[i];
-        // (rho/rhoRef)^gamma as exp(gamma ln(rho/rhoRef)): 60% of the
-        // instructions of pow here, and to round-off as accurate near
-        // rhoRef, where the logarithm is small
-        p[i] = pRef_*std::exp(gamma_*std::log(a[i]/(eps*rhoRef_)));
-        dpda[i] = gamma_*p[i]/a[i];
-        dpdtheta[i] = gamma_*p[i]/eps;
+        pP[i] = aP[i]/((1 - thetaP[i])*rhoRef_);
+    }
+
+    // (rho/rhoRef)^gamma as exp(gamma ln(rho/rhoRef)): 60% of the
+    // instructions of pow here, and to round-off as accurate near rhoRef,
+    // where the logarithm is small
+    for (label i = 0; i < n; ++i)
+    {
+        pP[i] = pRef_*std::exp(gamma_*std::log(pP[i]));
+    }
+
+    for (label i = 0; i < n; ++i)
+    {
+        dpdaP[i] = gamma_*pP[i]/aP[i];
+        dpdthetaP[i] = gamma_*pP[i]/(1 - thetaP[i]);
     }
 }
 
