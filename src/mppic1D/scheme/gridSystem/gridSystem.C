@@ -260,40 +260,56 @@ void Foam::mppic1D::gridSystem::assemble
     }
     facesFor(yes());
 
-    // System rows: gas continuity [14] and particle continuity [39]
+    // System rows: gas continuity [14] and particle continuity [39]. Face
+    // k is the upper face of cell k-1 and the lower face of cell k; row i
+    // adds its lower face's fluxes, then its upper face's (the order of
+    // the sums face by face), each row by itself
     Field<tensor2D>& L = system_.lower();
     Field<tensor2D>& D = system_.diag();
     Field<tensor2D>& U = system_.upper();
     Field<vector2D>& R = system_.source();
-    L = Zero;
-    U = Zero;
-    D = tensor2D::I;
-    forAll(R, i)
+    const scalar* __restrict__ dtDx = dtDx_.cdata();
+    const scalar* __restrict__ thetaTilde = sums.thetaTilde.cdata();
+    tensor2D* __restrict__ Lr = L.data();
+    tensor2D* __restrict__ Dr = D.data();
+    tensor2D* __restrict__ Ur = U.data();
+    vector2D* __restrict__ Rr = R.data();
+    auto row = [&](const label i, const bool lowerFace, const bool upperFace)
     {
-        R[i] = vector2D(a[i], sums.thetaTilde[i]);
+        const scalar c = dtDx[i];
+        tensor2D Di = tensor2D::I;
+        vector2D Ri(aP[i], thetaTilde[i]);
+        Lr[i] = tensor2D::zero;
+        Ur[i] = tensor2D::zero;
+        if (lowerFace)
+        {
+            const label k = i;
+            const tensor2D JL(mLk[k].x(), mLk[k].y(), qLk[k].x(), qLk[k].y());
+            const tensor2D JR(mRk[k].x(), mRk[k].y(), qRk[k].x(), qRk[k].y());
+            Di -= c*JR;
+            Lr[i] = -c*JL;
+            Ri += c*vector2D(m0k[k], q0k[k]);
+        }
+        if (upperFace)
+        {
+            const label k = i + 1;
+            const tensor2D JL(mLk[k].x(), mLk[k].y(), qLk[k].x(), qLk[k].y());
+            const tensor2D JR(mRk[k].x(), mRk[k].y(), qRk[k].x(), qRk[k].y());
+            Di += c*JL;
+            Ur[i] = c*JR;
+            Ri -= c*vector2D(m0k[k], q0k[k]);
+        }
+        Dr[i] = Di;
+        Rr[i] = Ri;
+    };
+    row(0, false, N > 1);
+    for (label i = 1; i < N - 1; ++i)
+    {
+        row(i, true, true);
     }
-
-    // Face k is the upper face of cell l and the lower face of cell k
-    for (label k = 1; k < N; ++k)
+    if (N > 1)
     {
-        const label l = k - 1;
-        const vector2D& mL = mL_[k];
-        const vector2D& mR = mR_[k];
-        const vector2D& qL = qL_[k];
-        const vector2D& qR = qR_[k];
-        const tensor2D JL(mL.x(), mL.y(), qL.x(), qL.y());
-        const tensor2D JR(mR.x(), mR.y(), qR.x(), qR.y());
-        const vector2D f0(m0_[k], q0_[k]);
-
-        const scalar cl = dtDx_[l];
-        D[l] += cl*JL;
-        U[l] = cl*JR;
-        R[l] -= cl*f0;
-
-        const scalar ck = dtDx_[k];
-        D[k] -= ck*JR;
-        L[k] = -ck*JL;
-        R[k] += ck*f0;
+        row(N - 1, true, false);
     }
 
     if (gas.ends().open())
