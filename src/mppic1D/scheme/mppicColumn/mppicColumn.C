@@ -174,26 +174,30 @@ void Foam::mppic1D::mppicColumn::initialise()
 }
 
 
-void Foam::mppic1D::mppicColumn::checkFinite() const
+Foam::Pair<Foam::scalar> Foam::mppic1D::mppicColumn::checkFinite() const
 {
     // Finite, theta below 1 (the gas keeps a volume) and, with a gas, a
     // positive gas density: anything else is a step beyond what the
-    // linearised scheme can take
+    // linearised scheme can take. The range of theta in the same pass, as
+    // min and max of the field take it (cell by cell, the first of equals)
     const scalar residual = grid_.residual();
     const scalarField& a = gas_.alphaRho();
     const scalarField& theta = cloud_.theta();
     const solidsStressModel& stress = cloud_.stress();
     bool ok = std::isfinite(residual);
     const bool gas = gas_.active();
+    scalar thetaMin = pTraits<scalar>::max, thetaMax = pTraits<scalar>::min;
     forAll(a, i)
     {
-        ok =
-            ok && std::isfinite(a[i]) && std::isfinite(theta[i])
-         && theta[i] < 1 && (!gas || a[i] > 0);
+        const scalar t = theta[i];
+        ok &=
+            std::isfinite(a[i]) && std::isfinite(t) && t < 1
+         && (!gas || a[i] > 0);
+        thetaMin = min(t, thetaMin);
+        thetaMax = max(t, thetaMax);
     }
     // Past close packing by more than the tolerance: the step has pushed
     // parcels further than the linearised stress can hold them back
-    const scalar thetaMax = max(theta);
     const scalar thetaLimit = stress.alphaPacked()*(1 + packingTolerance_);
     if (ok && stress.active() && thetaMax > thetaLimit)
     {
@@ -237,21 +241,25 @@ void Foam::mppic1D::mppicColumn::checkFinite() const
             << "    Reduce deltaT in system/controlDict" << nl
             << exit(FatalError);
     }
+    return Pair<scalar>(thetaMin, thetaMax);
 }
 
 
-void Foam::mppic1D::mppicColumn::logStep(const scalar dt) const
+void Foam::mppic1D::mppicColumn::logStep
+(
+    const scalar dt,
+    const Pair<scalar>& thetaRange
+) const
 {
     // Courant numbers, volume fraction range, grid solve
     const scalar dxMin = column_.dxMin();
     const scalar CoGas = gas_.maxFaceSpeed(), CoAc = gas_.soundSpeedMax();
-    const scalarField& theta = cloud_.theta();
     logLine line;
     line<< "Courant Number parcels max: " << cloud_.maxParcelSpeed()*dt/dxMin
         << " gas max: " << CoGas*dt/dxMin
         << " acoustic max: " << CoAc*dt/dxMin << "\n"
-        << "alpha." << cloud_.name().c_str() << " min: " << min(theta)
-        << " max: " << max(theta) << "\n"
+        << "alpha." << cloud_.name().c_str() << " min: " << thetaRange.first()
+        << " max: " << thetaRange.second() << "\n"
         << grid_.solverName() << ":  Solving for (alphaRho.air alpha."
         << cloud_.name().c_str()
         << "), Initial residual = 1, Final residual = " << grid_.residual()
@@ -348,8 +356,7 @@ void Foam::mppic1D::mppicColumn::evolve()
     timers_.end(stageTimers::move);
 
     timers_.record(nParcels);
-    checkFinite();
-    logStep(dt);
+    logStep(dt, checkFinite());
 }
 
 

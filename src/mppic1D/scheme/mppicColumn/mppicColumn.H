@@ -124,6 +124,7 @@ SourceFiles
 #include "columnFields.H"
 #include "stageTimers.H"
 #include "IOdictionary.H"
+#include "Pair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -192,11 +193,11 @@ class mppicColumn
         void initialise();
 
         //- Stop with a clear message on NaN/Inf or packing beyond the
-        //  tolerance
-        void checkFinite() const;
+        //  tolerance; the range of theta (min, max) otherwise
+        Pair<scalar> checkFinite() const;
 
         //- Log a step: Courant numbers, volume fraction range, grid solve
-        void logStep(const scalar dt) const;
+        void logStep(const scalar dt, const Pair<scalar>& thetaRange) const;
 
 
 public:
