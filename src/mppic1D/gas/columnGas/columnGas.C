@@ -152,10 +152,21 @@ void Foam::mppic1D::columnGas::stateAtN(const scalarField& theta)
     pressureCurrent_ = false;   // a and theta change in this step
 
     // rho_G padded with a ghost at each end, which repeats the wall cell:
-    // [31] takes it for the half cells
-    forAll(theta, i)
+    // [31] takes it for the half cells (the division in a loop of its own,
+    // which the compiler vectorises)
+    if (gas)
     {
-        rhoGPadded_[i + 1] = gas ? a[i]/(1 - theta[i]) : 0;
+        const scalar* __restrict__ aP = a.cdata();
+        const scalar* __restrict__ thetaP = theta.cdata();
+        scalar* __restrict__ rhoG = rhoGPadded_.data() + 1;
+        for (label i = 0; i < N; ++i)
+        {
+            rhoG[i] = aP[i]/(1 - thetaP[i]);
+        }
+    }
+    else
+    {
+        rhoGPadded_ = 0;
     }
     rhoGPadded_[0] = rhoGPadded_[1];
     rhoGPadded_[N + 1] = rhoGPadded_[N];
