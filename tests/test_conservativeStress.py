@@ -13,8 +13,9 @@ grid solve. Each check below is one of issue 16's:
   level within 1 mm of the hat-sampled static profile, no growth over the
   last 10 s, and the kinetic energy never above its value when the bed
   formed (the first write below 1% of its peak: stability.settling_energy,
-  as tests/test_damping.py; measured 0.33 of it at most, a rebound of the
-  bed's top segment at 25 s);
+  as tests/test_damping.py; measured: formed at 21 s, at most 0.65 of
+  that later, with one rebound of the bed's top segment, 24 -> 25 s, to
+  0.12 of it);
 - P_s 50 and P_s 500 on 50 cells, 60 s: every parcel below 1e-4 m/s (the
   lone parcels at the top of the P_s 500 tail included) and the wall theta
   within 0.5% of the static profile's;

@@ -678,13 +678,13 @@ def no_growth(case, spec, span=10.0):
 
 def particle_energy(case, spec):
     """(written times, the particles' kinetic energy at each [J])."""
-    ts = foamio.times(case)
+    ts = [float(t) for t in foamio.times(case)]
     ke = []
     for t in ts:
         p = foamio.parcels(case, t)
         u = p["U"][:, 1]
         ke.append(0.5*np.sum(spec["rho"]*np.pi/6*p["d"]**3*p["nParticle"]*u*u))
-    return [float(t) for t in ts], np.array(ke)
+    return ts, np.array(ke)
 
 
 def settling_energy(case, spec):
