@@ -173,10 +173,16 @@ def write_cost(n, fmt, pairs=3):
     return float(np.median(diffs)), diffs
 
 
-def setup(name, ncells, nparcels, steps, dt=1e-3, fused=True):
+#: the coupling the parcel-kernel rows run: the paper's face force, whose
+#: fused pass is the kernel at the bandwidth bound; the default coupling
+#: (conservative) has rows of its own (coupling_rows, the small case)
+PAPER = {"stressInterpolation": "face"}
+
+
+def setup(name, ncells, nparcels, steps, dt=1e-3, fused=True, cloud=PAPER):
     case = caselib.copy_case("granularSedimentation", name)
     cp = os.path.join(case, "constant", "cloudProperties")
-    caselib.add_entries(cp, {"fusedParcelPass": fused})
+    caselib.add_entries(cp, dict(cloud, fusedParcelPass=fused))
     caselib.set_entries(cp, {"injection/slug/nParcels": nparcels,
                              "injection/slug/nParticle": 47746.0*500/nparcels})
     caselib.set_entries(os.path.join(case, "system", "blockMeshDict"),
@@ -190,13 +196,18 @@ def setup(name, ncells, nparcels, steps, dt=1e-3, fused=True):
     return case
 
 
-def small_case(quick):
-    """Problem 8 as the tutorial runs it (normal log, singleGraph): the
-    wall time per step of the time loop, the parcel-loop path and the CPU."""
-    case = caselib.copy_case("granularSedimentation", "bench_small")
+def small_case(quick, cloud=None):
+    """Problem 8 as the tutorial runs it (normal log, singleGraph; with the
+    cloudProperties entries cloud, e.g. PAPER): the wall time per step of
+    the time loop, the parcel-loop path and the CPU."""
+    case = caselib.copy_case("granularSedimentation",
+                             "bench_small" + ("_face" if cloud else ""))
     if quick:
         caselib.set_entry(os.path.join(case, "system", "controlDict"),
                           "endTime", 10)
+    if cloud:
+        caselib.add_entries(os.path.join(case, "constant", "cloudProperties"),
+                            cloud)
     caselib.run(case, "blockMesh")
     out, rss, wall = timed(case, ["mppicDenseFoam"], "log.run")
     us = float(re.search(r"Time loop ([\d.e+-]+) us per step \(wall, over "
@@ -204,7 +215,8 @@ def small_case(quick):
     steps = int(re.search(r"Time loop \S+ us per step \(wall, over (\d+)",
                           out).group(1))
     row = {"usPerStep": us, "steps": steps, "path": loop_path(out),
-           "cpu": cpu_model()[0], "wall": wall}
+           "cpu": cpu_model()[0], "wall": wall,
+           "coupling": "face" if cloud else "default"}
     print(row, flush=True)
     return row
 
@@ -319,7 +331,17 @@ def main():
         grid.append({"cells": ncells, "gridUsPerStep": gridUs,
                      "nsPerCell": gridNs})
         print(grid[-1], flush=True)
-    small = small_case(quick)
+    small = [small_case(quick), small_case(quick, PAPER)]
+    # the default coupling against the paper's at 1e6 parcels, fused, 1 rank
+    coupling = []
+    for tag, cloud in (("default (conservative)", {}), ("face", PAPER)):
+        case = setup("benchcoupling_%s" % tag.split()[0], 50, 10**6, 30,
+                     cloud=cloud)
+        out, rss, wall = timed(case, ["mppicDenseFoam"], "log.run")
+        coupling.append({"coupling": tag, "nsPerParcelStep":
+                         parse_timing(out)[0], "fastest": fastest_step(out),
+                         "path": loop_path(out)})
+        print(coupling[-1], flush=True)
 
     model, ext = cpu_model()
     bw = bandwidth()
@@ -349,6 +371,10 @@ def main():
         print(writes[-1], flush=True)
 
     lines = ["# Benchmark: granular sedimentation column (50 cells)", "",
+             "The parcel-kernel rows run the paper's stress coupling "
+             "(`stressInterpolation face`); the default coupling "
+             "(`conservative`, doc/scheme.md 5.2.3) is compared with it at "
+             "the end, and the small case runs both.", "",
              "Processor: %s (%s; %d cores); the default parcel-loop path"
              " here: %s." % (model, ", ".join(ext) or "no vector flags",
                              os.cpu_count(),
@@ -434,14 +460,24 @@ def main():
         lines.append("| %s | %.2f | %s |" % (
             w["format"] + (" (17 digits)" if w["format"] == "ascii" else ""),
             w["cpuSeconds"], ", ".join("%.2f" % d for d in w["pairs"])))
+    lines += ["", "Stress coupling, 1e6 parcels, 50 cells, fused, 1 rank, "
+              "same run:", "",
+              "| coupling | parcel work [ns/parcel-step] | fastest step | "
+              "path |", "|---|---|---|---|"]
+    for c in coupling:
+        lines.append("| %s | %.2f | %.2f | %s |" % (
+            c["coupling"], c["nsPerParcelStep"], c["fastest"], c["path"]))
     lines += ["", "Small case: the granularSedimentation tutorial as it is "
-              "(problem 8: 500 parcels, 50 cells, dt 1e-3) with its normal "
+              "(problem 8: 500 parcels, 50 cells, dt 1e-3; the default "
+              "coupling) and with `stressInterpolation face`, with its normal "
               "log every step; the solver's time loop per step (wall, all "
               "but the first step).", "",
-              "| steps | time loop [us/step] | parcel loops | CPU |",
-              "|---|---|---|---|",
-              "| %d | %.1f | %s | %s |" % (small["steps"], small["usPerStep"],
-                                         small["path"], small["cpu"])]
+              "| coupling | steps | time loop [us/step] | parcel loops | CPU |",
+              "|---|---|---|---|---|"]
+    for sm in small:
+        lines.append("| %s | %d | %.1f | %s | %s |" % (
+            sm["coupling"], sm["steps"], sm["usPerStep"], sm["path"],
+            sm["cpu"]))
     os.makedirs(caselib.RESULTS, exist_ok=True)
     with open(os.path.join(caselib.RESULTS, "benchmark.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -449,7 +485,8 @@ def main():
         json.dump({"cpu": model, "extensions": ext, "bandwidth": [bw, bw2],
                    "parcels": rows, "grid": grid, "paths": paths,
                    "drag": drag,
-                   "writes": writes, "small": small}, f, indent=1)
+                   "writes": writes, "small": small, "coupling": coupling},
+                  f, indent=1)
     print("\n".join(lines))
 
 

@@ -417,7 +417,8 @@ void Foam::mppic1D::parcelCloud::formSums
     const scalar dt,
     parcelSums& sums,
     const bool weights,
-    const scalar beta
+    const scalar beta,
+    const scalar weightsBelow
 )
 {
     // eps^n padded with a ghost at each end, which repeats the wall cell:
@@ -451,7 +452,7 @@ void Foam::mppic1D::parcelCloud::formSums
     }
     if (weights)
     {
-        formWeightSums(gas, dt, beta, sums);
+        formWeightSums(gas, dt, beta, weightsBelow, sums);
     }
 }
 

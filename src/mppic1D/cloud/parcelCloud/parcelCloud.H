@@ -368,7 +368,10 @@ private:
             //  .. face[3] (each null: not summed), of theta(x~) [40] into
             //  pad (null: not summed), with weights those of
             //  formWeightSums into face[4] .. face[7]; each parcel's D
-            //  into keptD (null: not kept)
+            //  into keptD (null: not kept); with wanted (per segment 0 ..
+            //  N, the count of wanted segments up to and including it) a
+            //  chunk is skipped whose x~ (unreflected) all lie inside the
+            //  column in segments none of which is wanted
             void kernelSums
             (
                 const columnGas& gas,
@@ -377,7 +380,8 @@ private:
                 const scalar beta,
                 scalarField* const face[8],
                 scalar* pad,
-                scalar* keptD
+                scalar* keptD,
+                const labelList* wanted = nullptr
             ) const;
 
             //- twoPassSums in the vector kernels (perParcelDrag_): the
@@ -397,12 +401,15 @@ private:
             //  vol_p b_p times each parcel's weights on its segment's
             //  lower and upper neighbouring face (narrow hat share beta;
             //  section 5.2.2); in the vector kernels (kernelSums) where
-            //  they run
+            //  they run; only for the segments whose denser cell has
+            //  theta^n below weightsBelow (a chunk of parcels none of whose
+            //  x~ can lie in one is skipped)
             void formWeightSums
             (
                 const columnGas& gas,
                 const scalar dt,
                 const scalar beta,
+                const scalar weightsBelow,
                 parcelSums& sums
             ) const;
 
@@ -569,14 +576,18 @@ public:
             //  (stressInterpolation conservative) also the sums of vol_p
             //  and vol_p b_p times each parcel's weights on its segment's
             //  lower and upper neighbouring face (narrow hat share beta;
-            //  section 5.2.2), over all processors
+            //  section 5.2.2), over all processors, for the segments whose
+            //  denser cell has theta^n below weightsBelow (denseAbove: the
+            //  others feel the filtered weights alone, their weight sums
+            //  multiplied by 0, and are left 0)
             void formSums
             (
                 const columnGas& gas,
                 const scalar dt,
                 parcelSums& sums,
                 const bool weights,
-                const scalar beta
+                const scalar beta,
+                const scalar weightsBelow
             );
 
             //- Parcel update [35], [19] with the grid solve's forcing,

@@ -250,7 +250,8 @@ void Foam::mppic1D::parcelCloud::kernelSums
     const scalar beta,
     scalarField* const face[8],
     scalar* pad,
-    scalar* keptD
+    scalar* keptD,
+    const labelList* wanted
 ) const
 {
     const label n = parcels_.size();
@@ -312,9 +313,31 @@ void Foam::mppic1D::parcelCloud::kernelSums
     const simdKernels::weightInputs weighted{weights, beta};
     const fusedParcelKernel kernel(column_);
 
+    const scalar xLo = column_.xMin(), xHi = column_.xMax();
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
         const label m = min(label(chunkSize), n - p0);
+        if (wanted)
+        {
+            // The range of x~ = x + v dt before any reflection: inside the
+            // column it bounds the segments of the chunk's x~
+            scalar lo = GREAT, hi = -GREAT;
+            for (label j = 0; j < m; ++j)
+            {
+                const scalar xt = x[p0 + j] + v[p0 + j]*dt;
+                lo = min(lo, xt);
+                hi = max(hi, xt);
+            }
+            if (lo >= xLo && hi <= xHi)
+            {
+                const label k0 = column_.segment(lo);
+                const label k1 = column_.segment(hi);
+                if ((*wanted)[k1] - (k0 > 0 ? (*wanted)[k0 - 1] : 0) == 0)
+                {
+                    continue;
+                }
+            }
+        }
         if (!oneVolume)
         {
             parcelVolumes(p0, m, vol);
@@ -541,13 +564,26 @@ void Foam::mppic1D::parcelCloud::formWeightSums
     const columnGas& gas,
     const scalar dt,
     const scalar beta,
+    const scalar weightsBelow,
     parcelSums& sums
 ) const
 {
     // doc/scheme.md section 5.2.2: a pass of its own over the parcels at
     // x~, with the segment, weight and D_p as the other sums have them
-    // (formed again)
+    // (formed again). A segment whose denser cell reaches weightsBelow
+    // feels the filtered weights alone: its weight sums are multiplied by
+    // 0 (stressInterpolation::faceShares), so they are not formed. wanted:
+    // per segment, the count of wanted segments up to it (interior
+    // segments 1 .. N-1; the half segments take no shares)
     startWeightSums(sums);
+    const label N = column_.nCells();
+    labelList wanted(N + 1, Zero);
+    for (label k = 1; k <= N; ++k)
+    {
+        const bool w =
+            k < N && max(theta_[k - 1], theta_[k]) < weightsBelow;
+        wanted[k] = wanted[k - 1] + (w ? 1 : 0);
+    }
 
     // On a uniform column with the drag law's form: in the vector kernels
     // of the drag per parcel (their other sums not taken, D not kept)
@@ -559,7 +595,7 @@ void Foam::mppic1D::parcelCloud::formWeightSums
             nullptr, nullptr, nullptr, nullptr,
             &sums.volumeLo, &sums.volumeHi, &sums.volumeBLo, &sums.volumeBHi
         };
-        kernelSums(gas, dt, true, beta, face, nullptr, nullptr);
+        kernelSums(gas, dt, true, beta, face, nullptr, nullptr, &wanted);
         completeWeightSums(sums);
         return;
     }
@@ -586,6 +622,7 @@ void Foam::mppic1D::parcelCloud::formWeightSums
         for (label j = 0; j < m; ++j)
         {
             const label k = seg[j];
+            if (k == 0 || wanted[k] == wanted[k - 1]) continue;
             scalar lo, hi;
             parcelForcing::faceWeights(beta, w[j], lo, hi);
             // vol b as dragLaw::faceTerms forms it

@@ -332,7 +332,8 @@ void Foam::mppic1D::mppicColumn::evolve()
     (
         gas_, dt, sums_,
         stressInterpolation_.perParcel(cloud_.stress().active()),
-        stressInterpolation_.narrowWeight()
+        stressInterpolation_.narrowWeight(),
+        stressInterpolation_.denseAbove()
     );
     timers_.end(stageTimers::sums);
 

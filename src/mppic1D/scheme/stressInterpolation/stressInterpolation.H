@@ -185,6 +185,10 @@ public:
         //- conservative: beta of parcelForcing::faceWeights
         scalar narrowWeight() const { return narrowWeight_; }
 
+        //- conservative: the theta^n from which a segment's weights are the
+        //  filtered ones alone (diluteShare 0)
+        scalar denseAbove() const { return diluteRange_[1]; }
+
         //- conservative: the share s_k of the position-dependent weights in
         //  segment k, from the larger theta^n of its two cells: 1 up to
         //  diluteBelow, 0 from denseAbove, linear between (the filtered
