@@ -599,8 +599,12 @@ void moveInLanes
     const scalar sLo = k0 == 0 ? -GREAT : scalar(k0 - 1);
     const scalar sHi = kHi == N ? GREAT : scalar(kHi);
 
-    // The interpolated stress acceleration of segments k0, kHi
-    const bool interp = in.accLo;
+    // The interpolated stress acceleration of segments k0, kHi. Where it
+    // does not change within either (accLo = accHi = 0: the conservative
+    // coupling's dense segments) the loop without it gives the same bits,
+    // v + dt (+-0) = v, provided the table's A of the chunk is not 0 (then
+    // b v + A does not depend on the sign of a zero v)
+    bool interp = in.accLo;
     laneInterpolation ip{0, 0, 0, 0, k0 == 0 || k0 == N, kHi == N, 0};
     ip.wLo = k0 == 0 ? 1 : 0;
     if (interp)
@@ -609,6 +613,11 @@ void moveInLanes
         ip.lo1 = in.accLo[kHi];
         ip.hi0 = in.accHi[k0];
         ip.hi1 = in.accHi[kHi];
+        const scalar* A = in.A + c0;
+        interp =
+            ip.lo0 != 0 || ip.lo1 != 0 || ip.hi0 != 0 || ip.hi1 != 0
+         || A[0] == 0 || A[1] == 0 || A[span ? 2 : 0] == 0
+         || A[span ? 3 : 1] == 0;
     }
 
     #define callMoveInLanesLoop(Span, Walls, Interp)                         \
