@@ -276,8 +276,10 @@ def test_incomplete():
     os.remove(os.path.join(lag, "axialPosition"))
     rc, out = testlib.run(case, *MPIRUN, "mppicDenseFoam", "-parallel",
                           log="log.parallel", check_rc=False)
+    # the message after the error's head (Open MPI's abort notice, on the
+    # other stream, can come between its lines when the machine is busy)
     i = out.find("FOAM FATAL IO ERROR")
-    msg = " ".join(out[i:i + 600].split()) if i >= 0 else ""
+    msg = " ".join(out[i:].split()) if i >= 0 else ""
     check("emptyProcessor.incompleteStops",
           rc != 0 and i >= 0 and "processor0/1/lagrangian/particles" in msg
           and "axialPosition" in msg,
