@@ -33,6 +33,7 @@ Description
 #include "processorSums.H"
 #include "simdKernels.H"
 #include "simdLanes.H"
+#include "parcelMotion.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -319,19 +320,23 @@ void Foam::mppic1D::parcelCloud::kernelSums
         const label m = min(label(chunkSize), n - p0);
         if (wanted)
         {
-            // The range of x~ = x + v dt before any reflection: inside the
-            // column it bounds the segments of the chunk's x~
+            // The range of x~ [24] before any reflection: inside the
+            // column it bounds the segments of the chunk's x~, to one
+            // segment either side (the kernels locate a position on a
+            // segment's end by their own arithmetic)
             scalar lo = GREAT, hi = -GREAT;
             for (label j = 0; j < m; ++j)
             {
-                const scalar xt = x[p0 + j] + v[p0 + j]*dt;
+                const scalar xt =
+                    parcelMotion::advanced(x[p0 + j], v[p0 + j], dt);
                 lo = min(lo, xt);
                 hi = max(hi, xt);
             }
             if (lo >= xLo && hi <= xHi)
             {
-                const label k0 = column_.segment(lo);
-                const label k1 = column_.segment(hi);
+                const label N = column_.nCells();
+                const label k0 = max(column_.segment(lo) - 1, label(0));
+                const label k1 = min(column_.segment(hi) + 1, N);
                 if ((*wanted)[k1] - (k0 > 0 ? (*wanted)[k0 - 1] : 0) == 0)
                 {
                     continue;

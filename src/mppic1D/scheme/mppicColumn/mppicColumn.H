@@ -153,8 +153,7 @@ class mppicColumn
         //- The gas on the grid
         columnGas gas_;
 
-        //- How the solids-stress force reaches the parcels (before the
-        //  cloud: it gives the default of dragVoidFraction)
+        //- How the solids-stress force reaches the parcels
         const stressInterpolation stressInterpolation_;
 
         //- The particles
