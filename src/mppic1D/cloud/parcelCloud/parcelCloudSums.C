@@ -290,7 +290,10 @@ void Foam::mppic1D::parcelCloud::kernelSums
         {
             (*face[i - 2])[kRun] += run[i];
         }
-        std::fill(run, run + nT, scalar(0));
+        for (label i = 0; i < nT; ++i)
+        {
+            run[i] = 0;
+        }
     };
     auto add = [&](const label k, const scalar term[])
     {
@@ -324,14 +327,8 @@ void Foam::mppic1D::parcelCloud::kernelSums
             // column it bounds the segments of the chunk's x~, to one
             // segment either side (the kernels locate a position on a
             // segment's end by their own arithmetic)
-            scalar lo = GREAT, hi = -GREAT;
-            for (label j = 0; j < m; ++j)
-            {
-                const scalar xt =
-                    parcelMotion::advanced(x[p0 + j], v[p0 + j], dt);
-                lo = min(lo, xt);
-                hi = max(hi, xt);
-            }
+            scalar lo, hi;
+            kernels.advancedRange(m, x + p0, v + p0, dt, lo, hi);
             if (lo >= xLo && hi <= xHi)
             {
                 const label N = column_.nCells();
@@ -369,15 +366,38 @@ void Foam::mppic1D::parcelCloud::kernelSums
         }
         else
         {
-            for (label j = 0; j < m; ++j)
+            // Parcel by parcel in runs of one segment: each term's sum
+            // takes the run's parcels in their order (the bits of adding
+            // them one parcel at a time), the terms one after another
+            // (their sums are apart: no sum waits on another's)
+            const scalar* term[simdKernels::nWeightedTerms] = {vol};
+            for (label i = 1; i < nT; ++i)
             {
-                scalar term[simdKernels::nWeightedTerms];
-                term[0] = vol[j];
-                for (label i = 1; i < nT; ++i)
+                term[i] = t[i - 1];
+            }
+            for (label j = 0; j < m;)
+            {
+                const label k = seg[j];
+                label j1 = j + 1;
+                while (j1 < m && seg[j1] == k)
                 {
-                    term[i] = t[i - 1][j];
+                    ++j1;
                 }
-                add(seg[j], term);
+                if (k != kRun)
+                {
+                    close();
+                    kRun = k;
+                }
+                for (label i = 0; i < nT; ++i)
+                {
+                    scalar sum = run[i];
+                    for (label jj = j; jj < j1; ++jj)
+                    {
+                        sum += term[i][jj];
+                    }
+                    run[i] = sum;
+                }
+                j = j1;
             }
         }
     }

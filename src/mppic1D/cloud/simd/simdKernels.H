@@ -216,6 +216,14 @@ struct simdKernels
         scalar lanes[2][nWeightedTerms][8]
     );
 
+    //- The range lo .. hi of the x~ [24] = x + v dt of m > 0 parcels,
+    //  before any reflection
+    void (*advancedRange)
+    (
+        const label m, const scalar* x, const scalar* v, const scalar dt,
+        scalar& lo, scalar& hi
+    );
+
     //- mppicColumn::sorted on a uniform column: the number of parcels
     //  whose sort key (segment nS + species) is below the last one's
     label (*descents)
