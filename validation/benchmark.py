@@ -345,20 +345,30 @@ def main():
 
     model, ext = cpu_model()
     bw = bandwidth()
-    bound = 32/bw*1e9
+    # bytes per parcel-step: the fused pass reads and writes x and v (32);
+    # the default coupling's weight pass reads them once more for its
+    # check of each chunk's x~ range (48; its sums are formed for the few
+    # chunks near dilute segments)
+    BYTES = {"face": 32, "default": 48}
+    bound = BYTES["face"]/bw*1e9
     paths = []
     for n in [10**6] + ([] if quick else [10**7]):
         steps = max(25, min(200, int(3e7/n)))
-        for path in ("avx512", "avx2", "sse2", "scalar"):
-            case = setup("benchpath_%d_%s" % (n, path), 50, n, steps)
+        for coupling, path in [("face", p) for p in
+                               ("avx512", "avx2", "sse2", "scalar")] \
+                + [("default", p) for p in ("avx512", "avx2")]:
+            case = setup("benchpath_%d_%s_%s" % (n, path, coupling), 50, n,
+                         steps, cloud=PAPER if coupling == "face" else {})
             out = timed_on(case, path)
             if out is None:
                 continue        # a path this processor cannot run
             ns = parse_timing(out)[0]
+            b = BYTES[coupling]/bw*1e9
             paths.append({"parcels": n, "path": loop_path(out),
+                          "coupling": coupling, "bytes": BYTES[coupling],
                           "nsPerParcelStep": ns, "fastest": fastest_step(out),
-                          "boundNs": bound, "ratio": ns/bound,
-                          "ratioFastest": fastest_step(out)/bound})
+                          "boundNs": b, "ratio": ns/b,
+                          "ratioFastest": fastest_step(out)/b})
             print(paths[-1], flush=True)
     drag = drag_rows()
     # bandwidth again after the runs: the machine's speed drifts
@@ -372,9 +382,9 @@ def main():
 
     lines = ["# Benchmark: granular sedimentation column (50 cells)", "",
              "The parcel-kernel rows run the paper's stress coupling "
-             "(`stressInterpolation face`); the default coupling "
-             "(`conservative`, doc/scheme.md 5.2.3) is compared with it at "
-             "the end, and the small case runs both.", "",
+             "(`stressInterpolation face`); the bandwidth table and the end "
+             "compare it with the default coupling (`conservative`, "
+             "doc/scheme.md 5.2.3), and the small case runs both.", "",
              "Processor: %s (%s; %d cores); the default parcel-loop path"
              " here: %s." % (model, ", ".join(ext) or "no vector flags",
                              os.cpu_count(),
@@ -442,15 +452,20 @@ def main():
     lines += ["", "Parcel-loop paths against this machine's memory bandwidth"
               " (same run; fused pass, 1 rank). Bandwidth: best in-place"
               " a += 1 over 256 MB, %.1f GB/s before the path runs and %.1f"
-              " after; bound = 32 bytes per parcel-step / %.1f GB/s = %.2f"
-              " ns:" % (bw/1e9, bw2/1e9, bw/1e9, bound), "",
-              "| parcels | path | parcel work [ns/parcel-step] | fastest step"
-              " | bound [ns] | ratio | ratio, fastest step |",
-              "|---|---|---|---|---|---|---|"]
+              " after; bound = bytes per parcel-step / %.1f GB/s (face, the"
+              " paper's coupling: 32 bytes, x and v read and written, %.2f"
+              " ns; default: 48, the weight pass's check reads x and v"
+              " again):" % (bw/1e9, bw2/1e9, bw/1e9, bound), "",
+              "| parcels | coupling | path | parcel work [ns/parcel-step] |"
+              " fastest step | bytes | bound [ns] | ratio | ratio, fastest"
+              " step |",
+              "|---|---|---|---|---|---|---|---|---|"]
     for r in paths:
-        lines.append("| %.0e | %s | %.2f | %.2f | %.2f | %.2f | %.2f |" % (
-            r["parcels"], r["path"], r["nsPerParcelStep"], r["fastest"],
-            r["boundNs"], r["ratio"], r["ratioFastest"]))
+        lines.append("| %.0e | %s | %s | %.2f | %.2f | %d | %.2f | %.2f |"
+                     " %.2f |" % (
+                         r["parcels"], r["coupling"], r["path"],
+                         r["nsPerParcelStep"], r["fastest"], r["bytes"],
+                         r["boundNs"], r["ratio"], r["ratioFastest"]))
     lines += drag_lines(drag)
     lines += ["", "Writing 1e6 parcels (CPU seconds of the write: a one-step"
               " run that writes minus one that does not, median of three"

@@ -310,6 +310,13 @@ class Granular:
                                                         xa - 0.05)
                 ref = gs.analytic_level(t, frac*0.2)
                 out["%s%d" % (pt, t)] = None if got is None else got - ref
+            # C again on the profile's 1 cm means: at theta 0.02 a fine
+            # grid's cell holds a few parcels, and the lowest rise through
+            # the level in single cells follows their sampling noise
+            got = None if xa is None else fan_level(
+                x, window_mean(x, a, C_WINDOW), 0.02, xa - 0.05)
+            out["C%dw" % t] = (None if got is None
+                               else got - gs.analytic_level(t, 0.02))
             if t == 2:
                 fan = x < fr.x_b
                 ref = driftflux.sedimentation_profile(x, 2.0)
@@ -497,6 +504,26 @@ def fan_level(x, a, level, below):
     return float(xs[i - 1] + (xs[i] - xs[i - 1])*(level - v[i - 1])/(v[i] - v[i - 1]))
 
 
+#: width [m] of the profile means on which C is measured again (C 2 s w, C 5 s w)
+C_WINDOW = 0.01
+
+
+def window_mean(x, v, width):
+    """The mean of v over a window of the given width centred on each cell
+    of a uniform grid x (cells that the window covers in part count by the
+    part; at the ends the window is cut to the column): a box filter of
+    that physical width whatever the cell size, without a shift."""
+    dx = x[1] - x[0]
+    half = 0.5*width
+    n = int(math.ceil(half/dx - 0.5))
+    offs = np.arange(-n, n + 1)
+    w = np.clip(np.minimum(offs*dx + 0.5*dx, half)
+                - np.maximum(offs*dx - 0.5*dx, -half), 0, None)
+    num = np.convolve(v, w[::-1], mode="same")
+    den = np.convolve(np.ones_like(v), w[::-1], mode="same")
+    return num/den
+
+
 def smooth(r):
     """A fine-grid run whose slab is smooth at 1, 2 and 5 s (std theta at
     most SMOOTH) and that ran to 5 s: its errors are fitted."""
@@ -658,7 +685,8 @@ def pareto(rows, key):
 # Fine grids of problem 8 (sweeps "fine" and "bed")
 # ---------------------------------------------------------------------------
 FINE_ERRORS = [("A2", "A 2 s"), ("A5", "A 5 s"), ("B2", "B 2 s"), ("B5", "B 5 s"),
-               ("C2", "C 2 s"), ("C5", "C 5 s"), ("L1", "L1 2 s")]
+               ("C2", "C 2 s"), ("C5", "C 5 s"), ("C2w", "C 2 s (1 cm)"),
+               ("C5w", "C 5 s (1 cm)"), ("L1", "L1 2 s")]
 
 
 def fine_rows(rows, sweep, scheme):
@@ -759,19 +787,23 @@ def markdown_fine(rows, fine_max):
           "the same levels of [54] (0.48317/0.45791 m and 0.33538/0.08844 m "
           "at 2/5 s), each the lowest rise through its level below A - 0.05 m "
           "above the pile at the wall (at 5 s the foot has reached the wall, "
-          "where the first parcels pile up); L1 = lower-profile L1 error at 2 s (cells below B). "
-          "Wall = the solver's run to 5 s." % SMOOTH, ""]
+          "where the first parcels pile up); C (1 cm) = C on the profile's "
+          "means over %g cm centred on each cell (a fine grid's cell at theta "
+          "0.02 holds a few parcels: the level in single cells follows their "
+          "sampling noise); L1 = lower-profile L1 error at 2 s (cells below B). "
+          "Wall = the solver's run to 5 s." % (SMOOTH, 100*C_WINDOW), ""]
     L += ["Bold: std above %g (a rippled slab: the run is not fitted). A run "
           "that stops is measured at the times it wrote (- : not reached)." % SMOOTH, ""]
-    L += ["| cells | dt [s] | scheme | std 1 s | std 2 s | std 5 s | A 2 s | A 5 s "
-          "| B 2 s | B 5 s | C 2 s | C 5 s | L1 2 s | wall [s] |",
-          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    L += ["| cells | dt [s] | scheme | std 1 s | std 2 s | std 5 s | "
+          + " | ".join(label for _, label in FINE_ERRORS) + " | wall [s] |",
+          "|---|---|---|---|---|---|" + "---|"*len(FINE_ERRORS) + "---|"]
     fine = sorted((r for r in rows if r.get("scheme") and r["sweep"] == "fine"),
                   key=lambda r: (r["cells"], [k for k, _, _ in SCHEMES].index(r["scheme"])))
     for r in fine:
         if "failed" in r:
-            L.append("| %d | %.4g | %s | failed: %s | | | | | | | | | | |" % (
-                r["cells"], r["dt"], r["scheme"], r["failed"]))
+            L.append("| %d | %.4g | %s | failed: %s |" % (
+                r["cells"], r["dt"], r["scheme"], r["failed"])
+                + " |"*(len(FINE_ERRORS) + 3))
             continue
         std = " | ".join("-" if r.get(k) is None else
                          ("**%.4f**" if r[k] > SMOOTH else "%.4f") % r[k]
