@@ -317,40 +317,37 @@ void Foam::mppic1D::parcelCloud::kernelSums
     const simdKernels::weightInputs weighted{weights, beta};
     const fusedParcelKernel kernel(column_);
 
+    // Whether none of the x~ [24] of parcels p .. p + mm - 1 can lie in a
+    // wanted segment: the range of x~ before any reflection, inside the
+    // column, bounds their segments to one either side (the kernels
+    // locate a position on a segment's end by their own arithmetic)
     const scalar xLo = column_.xMin(), xHi = column_.xMax();
-    for (label p0 = 0; p0 < n; p0 += chunkSize)
+    auto skippable = [&](const label p, const label mm)
     {
-        const label m = min(label(chunkSize), n - p0);
-        if (wanted)
-        {
-            // The range of x~ [24] before any reflection: inside the
-            // column it bounds the segments of the chunk's x~, to one
-            // segment either side (the kernels locate a position on a
-            // segment's end by their own arithmetic)
-            scalar lo, hi;
-            kernels.advancedRange(m, x + p0, v + p0, dt, lo, hi);
-            if (lo >= xLo && hi <= xHi)
-            {
-                const label N = column_.nCells();
-                const label k0 = max(column_.segment(lo) - 1, label(0));
-                const label k1 = min(column_.segment(hi) + 1, N);
-                if ((*wanted)[k1] - (k0 > 0 ? (*wanted)[k0 - 1] : 0) == 0)
-                {
-                    continue;
-                }
-            }
-        }
+        scalar lo, hi;
+        kernels.advancedRange(mm, x + p, v + p, dt, lo, hi);
+        if (lo < xLo || hi > xHi) return false;
+        const label N = column_.nCells();
+        const label k0 = max(column_.segment(lo) - 1, label(0));
+        const label k1 = min(column_.segment(hi) + 1, N);
+        return (*wanted)[k1] - (k0 > 0 ? (*wanted)[k0 - 1] : 0) == 0;
+    };
+
+    // The sums of parcels p .. p + mm - 1 (a chunk, or a run of its
+    // blocks)
+    auto sumParcels = [&](const label p, const label mm)
+    {
         if (!oneVolume)
         {
-            parcelVolumes(p0, m, vol);
+            parcelVolumes(p, mm, vol);
         }
 
         label kMin, kMax;
         kernels.dragSums
         (
-            kernel.uniform(), m, x + p0, v + p0, parcels_.radii(p0, m, r),
+            kernel.uniform(), mm, x + p, v + p, parcels_.radii(p, mm, r),
             vol, oneVolume, in, weighted, seg, w,
-            keptD ? keptD + p0 : chunkD, kMin, kMax, t, lanes
+            keptD ? keptD + p : chunkD, kMin, kMax, t, lanes
         );
         if (kMax - kMin <= 1)
         {
@@ -375,11 +372,11 @@ void Foam::mppic1D::parcelCloud::kernelSums
             {
                 term[i] = t[i - 1];
             }
-            for (label j = 0; j < m;)
+            for (label j = 0; j < mm;)
             {
                 const label k = seg[j];
                 label j1 = j + 1;
-                while (j1 < m && seg[j1] == k)
+                while (j1 < mm && seg[j1] == k)
                 {
                     ++j1;
                 }
@@ -399,6 +396,42 @@ void Foam::mppic1D::parcelCloud::kernelSums
                 }
                 j = j1;
             }
+        }
+    };
+
+    // With wanted: a chunk that cannot be skipped whole is checked again
+    // in blocks of 32 parcels (the parcels are sorted: a chunk of a small
+    // case spans most of the column, a block a few segments), and its
+    // runs of blocks that cannot be skipped are summed
+    const label block = 32;
+    for (label p0 = 0; p0 < n; p0 += chunkSize)
+    {
+        const label m = min(label(chunkSize), n - p0);
+        if (!wanted)
+        {
+            sumParcels(p0, m);
+            continue;
+        }
+        if (skippable(p0, m))
+        {
+            continue;
+        }
+        for (label b = 0; b < m;)
+        {
+            while (b < m && skippable(p0 + b, min(block, m - b)))
+            {
+                b += block;
+            }
+            label e = b;
+            while (e < m && !skippable(p0 + e, min(block, m - e)))
+            {
+                e += block;
+            }
+            if (e > b)
+            {
+                sumParcels(p0 + b, min(e, m) - b);
+            }
+            b = e;
         }
     }
     close();
