@@ -244,9 +244,9 @@ class Granular:
     # -- fine grids (sweeps "fine", to 5 s, and "bed", to 60 s) -------------
     # 10 parcels per cell of the column (ppc 20 in the slab), dt scaled with
     # dx (constant parcel Courant number), for each coupling of SCHEMES.
-    FINE = ("fine", "bed")
-    FINE_END = {"fine": 5, "bed": 60}
-    FINE_WRITE = {"fine": 1, "bed": 20}
+    FINE = ("fine", "bed", "fineppc")
+    FINE_END = {"fine": 5, "bed": 60, "fineppc": 5}
+    FINE_WRITE = {"fine": 1, "bed": 20, "fineppc": 1}
 
     def make_fine(self, sweep, cells, ppc, dt, name, scheme):
         case = self.make(cells, ppc, dt, name)
@@ -391,6 +391,8 @@ class Stress:
 # static bed at 60 s on the coarser ones
 FINE_CELLS = [50, 100, 200, 400, 800, 1600, 3200]
 FINE_CELLS_QUICK = [50, 100]
+FINE_PPC_CELLS = [800, 1600, 3200]
+FINE_PPC_FACTOR = 4
 BED_CELLS = [50, 100, 200]     # 400: about 5 min with damping
 
 
@@ -456,6 +458,13 @@ def sweeps(p, quick, fine_max=FINE_CELLS[-1]):
                 for k, _, _ in SCHEMES:
                     if RUN_SCHEMES is None or k in RUN_SCHEMES:
                         out.append((sweep, c, n0, d0*c0/c, k))
+        # the finest grids again with FINE_PPC_FACTOR times the parcels,
+        # the default coupling: the tail's levels with more parcels a cell
+        if not quick:
+            for c in FINE_PPC_CELLS:
+                if c <= fine_max:
+                    out.append(("fineppc", c, FINE_PPC_FACTOR*n0, d0*c0/c,
+                                "default"))
     return out
 
 
@@ -838,6 +847,21 @@ def markdown_fine(rows, fine_max):
                 k, label, fmt(o["order"], "%.2f"), fmt(o["differenced"], "%.2f"),
                 ", ".join(fmt(v, "%.2f") for v in o["pairs"]),
                 "-".join(map(str, o["cells"]))))
+    more = fine_rows(rows, "fineppc", "default")
+    if more:
+        L += ["", "The finest grids again with %d times the parcels (ppc %g in "
+              "the slab; sweep fineppc, the default coupling): at 5 s C lies "
+              "where a cell of the fine sweep holds about 2 parcels." % (
+                  FINE_PPC_FACTOR, more[0]["ppc"]), "",
+              "| cells | ppc | A 5 s | B 5 s | C 5 s | C 5 s (1 cm) | C 2 s "
+              "(1 cm) | std 1 s | wall [s] |",
+              "|---|---|---|---|---|---|---|---|---|"]
+        for r in more:
+            L.append("| %d | %g | %s | %.4f | %.1f |" % (
+                r["cells"], r["ppc"], " | ".join(
+                    fmt(r.get(q), "%+.2e") for q in ("A5", "B5", "C5", "C5w",
+                                                    "C2w")),
+                r["slabStd"], r["wallTime"]))
     bed = sorted((r for r in rows if r.get("scheme") and r["sweep"] == "bed"),
                  key=lambda r: (r["cells"], [k for k, _, _ in SCHEMES].index(r["scheme"])))
     if bed:
