@@ -40,7 +40,11 @@ part: the 0.5 m slab for problems 7/8, the whole column for 5/6):
   std theta over the uniform part of the slab (0.62-0.85 m) at 1 s, the
   points A, B, C at 2 s and 5 s against the drift flux as
   validation/granularSedimentation.py defines them, the lower-profile L1
-  error at 2 s; observed orders over the smooth runs;
+  error at 2 s (C also on the profile's 1 cm means); observed orders
+  over the smooth runs;
+- fineppc (problem 8): 800, 1600, 3200 cells (up to --fine-max) with 4
+  times the parcels, the default coupling, measured as fine (at 5 s C lies
+  where a cell of fine holds about 2 parcels);
 - bed (problem 8): the same runs to 60 s on 50..200 cells: the fastest
   parcel, the parcels still moving, and the static bed (wall theta, the
   theta = 0.35 level) against the hat-sampled stress balance.
