@@ -402,8 +402,8 @@ private:
             //  lower and upper neighbouring face (narrow hat share beta;
             //  section 5.2.2); in the vector kernels (kernelSums) where
             //  they run; only for the segments whose denser cell has
-            //  theta^n below weightsBelow (a chunk of parcels none of whose
-            //  x~ can lie in one is skipped)
+            //  theta^n below weightsBelow (a chunk, or a block of 32
+            //  parcels of it, none of whose x~ can lie in one is skipped)
             void formWeightSums
             (
                 const columnGas& gas,
