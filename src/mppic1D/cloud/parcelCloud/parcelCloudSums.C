@@ -601,17 +601,26 @@ void Foam::mppic1D::parcelCloud::completeWeightSums(parcelSums& sums) const
 {
     // The half cells' parcels are left out, as of [A1]-[A6]
     const label N = column_.nCells();
-    for
-    (
-        scalarField* s
-      : {&sums.volumeLo, &sums.volumeHi, &sums.volumeBLo, &sums.volumeBHi}
-    )
+    scalarField* const weighted[4] =
+        {&sums.volumeLo, &sums.volumeHi, &sums.volumeBLo, &sums.volumeBHi};
+    for (scalarField* s : weighted)
     {
         (*s)[0] = 0;
         (*s)[N] = 0;
-        if (Pstream::parRun())
+    }
+
+    // Parallel: every processor adds its parcels' share; one message
+    if (Pstream::parRun())
+    {
+        scalarField all(4*(N + 1));
+        for (label i = 0; i < 4; ++i)
         {
-            sumOverProcessors(*s);
+            SubList<scalar>(all, N + 1, i*(N + 1)) = *weighted[i];
+        }
+        sumOverProcessors(all);
+        for (label i = 0; i < 4; ++i)
+        {
+            *weighted[i] = SubList<scalar>(all, N + 1, i*(N + 1));
         }
     }
 }
