@@ -349,9 +349,12 @@ void Foam::mppic1D::gridSystem::assembleFiltered
         // filtered: the segment's weights w_o on theta_f and C;
         // conservative: the shares of its volume and drag-weighted volume
         // that feel each face (stressInterpolation::faceShares)
-        scalar w[3];
-        interpolation.segmentWeights(k, N, w);
         const bool shares = perParcel_;
+        scalar w[3] = {0, 0, 0};
+        if (!shares)
+        {
+            interpolation.segmentWeights(k, N, w);
+        }
         const scalar Ac = coeffA_[k];
         const scalar C = coeffC_[k];
         const scalar wM = dt/(1 + dt*Ac);

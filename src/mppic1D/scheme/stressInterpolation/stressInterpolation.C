@@ -182,26 +182,6 @@ void Foam::mppic1D::stressInterpolation::interpolate
 }
 
 
-void Foam::mppic1D::stressInterpolation::segmentWeights
-(
-    const label k,
-    const label N,
-    scalar w[3],
-    const scalar g
-) const
-{
-    // A weight on a face beyond the first or last interior face goes to
-    // that face, so the weights of every segment add up to 1
-    const scalar w3[3] = {0.25*(1 - g), 0.5*(1 + g), 0.25*(1 - g)};
-    w[0] = w[1] = w[2] = 0;
-    for (label o = -1; o <= 1; ++o)
-    {
-        const label j = min(max(k + o, label(1)), N - 1);
-        w[j - k + 1] += w3[o + 1];
-    }
-}
-
-
 void Foam::mppic1D::stressInterpolation::responses
 (
     const columnMesh& column,

@@ -255,7 +255,19 @@ public:
             const label N,
             scalar w[3],
             const scalar g
-        ) const;
+        ) const
+        {
+            // A weight on a face beyond the first or last interior face
+            // goes to that face, so the weights of every segment add up
+            // to 1 (inline: the grid's loops call it per segment)
+            const scalar w3[3] = {0.25*(1 - g), 0.5*(1 + g), 0.25*(1 - g)};
+            w[0] = w[1] = w[2] = 0;
+            for (label o = -1; o <= 1; ++o)
+            {
+                const label j = min(max(k + o, label(1)), N - 1);
+                w[j - k + 1] += w3[o + 1];
+            }
+        }
 
         void segmentWeights(const label k, const label N, scalar w[3]) const
         {
