@@ -30,7 +30,13 @@ grid solve. Each check below is one of issue 16's:
   selfForceCap 0 (theta* = theta_W): problem 8 to 2 s to 1e-12 in theta
   (both with the interpolated void fraction);
 - restart: 2 s restarted from 1 s byte-identical; parallel: 2 s on two
-  processors against serial to 1e-12 in theta.
+  processors against serial to 1e-12 in theta;
+- the weight pass's skips (doc/scheme.md 5.2.2: chunks and blocks of
+  parcels none of whose x~ can lie in a segment whose weight sums are
+  formed): problem 8 and P_s 500 to 2 s with MPPIC_WEIGHT_SKIP=off (every
+  chunk summed) against the default, theta within 1e-12 (a skip that
+  dropped a parcel of a dilute segment would move its force by its own
+  share); a value other than on and off stops with a FatalError.
 Bad input of conservativeCoeffs is in tests/test_badInput.py.
 """
 import os
@@ -89,6 +95,27 @@ def filtered_limit():
     C.same_theta("filteredLimit", filt, lim)
 
 
+def weight_skips():
+    for tag, kw in (("", {}),
+                    ("Ps500", {"stress": {"type": "HarrisCrighton", "Ps": 500,
+                                          "alphaPacked": 0.7}})):
+        skipped, _ = C.two_seconds("skips" + tag, **kw)
+        os.environ["MPPIC_WEIGHT_SKIP"] = "off"
+        try:
+            whole, _ = C.two_seconds("noSkips" + tag, **kw)
+        finally:
+            del os.environ["MPPIC_WEIGHT_SKIP"]
+        C.same_theta("weightSkips" + tag, skipped, whole)
+    spec = stability.base_spec(name="badSkip", endTime=0.01,
+                               writeInterval=0.01, cloud=COUPLING)
+    case = stability.make_case(spec, root=ROOT)
+    rc, _, log = stability.run_solver(case, env={"MPPIC_WEIGHT_SKIP": "maybe"})
+    testlib.check("conservative.weightSkips.badValue",
+                  rc != 0 and "MPPIC_WEIGHT_SKIP maybe" in log,
+                  "(exit %d; FatalError names MPPIC_WEIGHT_SKIP and its value)"
+                  % rc)
+
+
 if __name__ == "__main__":
     shutil.rmtree(ROOT, ignore_errors=True)
     fine1600(C)
@@ -96,4 +123,5 @@ if __name__ == "__main__":
     filtered_limit()
     C.restart()
     C.parallel("stressInterpolation conservative;\n")
+    weight_skips()
     testlib.finish()

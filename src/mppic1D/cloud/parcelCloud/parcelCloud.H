@@ -362,6 +362,12 @@ private:
                 scalar* vol
             ) const;
 
+            //- Whether the weight pass skips the chunks and blocks of
+            //  parcels that cannot lie in a wanted segment (the default;
+            //  MPPIC_WEIGHT_SKIP=off: not, for the tests; another value
+            //  stops with a FatalError)
+            static bool weightSkips();
+
             //- The sums of the drag per parcel in the vector kernels
             //  (simdKernels::dragSums) on a uniform column, in runs of one
             //  segment: of vol, vol b, vol D b and vol D b v into face[0]
@@ -370,8 +376,9 @@ private:
             //  formWeightSums into face[4] .. face[7]; each parcel's D
             //  into keptD (null: not kept); with wanted (per segment 0 ..
             //  N, the count of wanted segments up to and including it) a
-            //  chunk is skipped whose x~ (unreflected) all lie inside the
-            //  column in segments none of which is wanted
+            //  chunk, or a block of 32 parcels of it, is skipped whose x~
+            //  (unreflected) all lie inside the column in segments none of
+            //  which is wanted
             void kernelSums
             (
                 const columnGas& gas,

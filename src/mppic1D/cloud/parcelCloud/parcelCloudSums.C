@@ -35,6 +35,7 @@ Description
 #include "simdLanes.H"
 #include "parcelMotion.H"
 #include <algorithm>
+#include <cstdlib>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -243,6 +244,23 @@ void Foam::mppic1D::parcelCloud::parcelVolumes
 }
 
 
+bool Foam::mppic1D::parcelCloud::weightSkips()
+{
+    const char* env = std::getenv("MPPIC_WEIGHT_SKIP");
+    if (!env || word(env) == "on")
+    {
+        return true;
+    }
+    if (word(env) != "off")
+    {
+        FatalErrorInFunction
+            << "MPPIC_WEIGHT_SKIP " << env << ": on or off" << nl
+            << exit(FatalError);
+    }
+    return false;
+}
+
+
 void Foam::mppic1D::parcelCloud::kernelSums
 (
     const columnGas& gas,
@@ -402,12 +420,15 @@ void Foam::mppic1D::parcelCloud::kernelSums
     // With wanted: a chunk that cannot be skipped whole is checked again
     // in blocks of 32 parcels (the parcels are sorted: a chunk of a small
     // case spans most of the column, a block a few segments), and its
-    // runs of blocks that cannot be skipped are summed
+    // runs of blocks that cannot be skipped are summed.
+    // MPPIC_WEIGHT_SKIP=off sums every chunk (tests: the skips drop no
+    // wanted parcel)
     const label block = 32;
+    static const bool skips = weightSkips();
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
         const label m = min(label(chunkSize), n - p0);
-        if (!wanted)
+        if (!wanted || !skips)
         {
             sumParcels(p0, m);
             continue;
