@@ -274,6 +274,10 @@ static void testBlockSolver()
 }
 
 
+// The vector of Re^(2/3) in testDrag is inlined: no ABI of a vector
+// argument or result applies (GCC warns at the end of the unit)
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 static void testDrag()
 {
     const scalar mu = 2e-2, rhoS = 1000;
@@ -339,6 +343,40 @@ static void testDrag()
         (
             dictionary(IStringStream("type none;")()), gasDict, rhoS
         )->active(), "(inactive)");
+    }
+
+    // Re^(2/3) of the kernels: a vector of Re (the vector kernels' form)
+    // gives the scalar's bits, within 1e-15 of cbrt(Re^2) from 1e-6 up
+    // (0 and below 1e-300: a term below 1e-200 of D_s)
+    {
+        typedef scalar V __attribute__((vector_size(8*sizeof(scalar))));
+        typedef uint64_t U __attribute__((vector_size(8*sizeof(uint64_t))));
+        const scalar Re[16] =
+        {
+            0, 1e-310, 1e-300, 1e-6, 0.37, 1, 2, 3, 7.5, 10, 123.456, 1e3,
+            2.5e4, 1e6, 3.3e7, 1e12
+        };
+        bool same = true;
+        scalar err = 0;
+        for (label h = 0; h < 16; h += 8)
+        {
+            V x;
+            std::memcpy(&x, Re + h, sizeof(x));
+            const V y = dragLaw::twoThirdsPowerOf<V, U>(x);
+            for (label l = 0; l < 8; ++l)
+            {
+                const scalar s = dragLaw::twoThirdsPower(Re[h + l]);
+                same = same && std::memcmp(&s, &y[l], sizeof(s)) == 0;
+                if (Re[h + l] >= 1e-6)
+                {
+                    const scalar ref = std::cbrt(sqr(Re[h + l]));
+                    err = max(err, mag(s - ref)/ref);
+                }
+            }
+        }
+        check("drag.twoThirdsPower.vector", same, "(the scalar's bits)");
+        check("drag.twoThirdsPower.cbrt", err < 1e-15,
+            "(largest relative difference to cbrt(Re^2) " + num(err) + ")");
     }
 }
 

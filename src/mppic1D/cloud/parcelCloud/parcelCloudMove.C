@@ -29,6 +29,7 @@ Description
 #include "parcelCloud.H"
 #include "thetaRunSum.H"
 #include "simdKernels.H"
+#include "simdLanes.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -231,8 +232,13 @@ void Foam::mppic1D::parcelCloud::draggedMove
         }
         else
         {
+            // (thetaRunSum::add's choice, with the range known)
             parcelVolumes(p0, m, vol);
-            thetaNew.add(m, kNew, wNew, vol);
+            thetaNew.add
+            (
+                m, kNew, wNew, vol, kNewRange[0], kNewRange[1],
+                kNewRange[1] - kNewRange[0] <= 1 && sameVolume(m, vol)
+            );
         }
     }
     thetaNew.finish();

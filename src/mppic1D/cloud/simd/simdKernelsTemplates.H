@@ -39,14 +39,16 @@ Description
     what a restart recomputes.
 
     The drag per parcel (the Re^(2/3) term, or radii that vary within a
-    species: parcelCloud's perParcelDrag_): without the Re term,
-    dragSums finds the range of the segments of a chunk's x~ and, for a
-    chunk in one or two segments (nearly all of sorted parcels), locates
-    x~, evaluates D of the drag law (dragLaw.H) and adds the terms of the
-    sums (with stressInterpolation conservative those of its weights,
+    species: parcelCloud's perParcelDrag_): dragSums finds the range of
+    the segments of a chunk's x~ and, for a chunk in one or two segments
+    (nearly all of sorted parcels), locates x~, evaluates D of the drag
+    law (dragLaw.H) and adds the terms of the sums (with
+    stressInterpolation conservative those of its weights,
     parcelForcing::faceWeights, too) to their lanes in one loop of
-    registers (laneSumsLoop, D kept); with it, and for other chunks, provisional locates x~ and evaluates D
-    per parcel, and dragSums forms the terms and their lanes. moveDragged
+    registers (laneSumsLoop, D kept; with the Re term Re^(2/3) of the
+    chunk first, in loops of its own); for other chunks provisional
+    locates x~ and evaluates D per parcel, and dragSums forms the terms
+    and their lanes. moveDragged
     moves the chunk with the kept D, or without the Re term, with the void
     fraction interpolated and radii per species forms D again
     (interpolatedLawLoop: lawLoop's operations, none kept). Those are
@@ -1306,14 +1308,16 @@ mppic1D_lane void weightTerms
 
 
 // What the sums of a chunk in segments kMin, kMin + 1 take in registers:
-// the column, the drag law (without the Re term), the factors of its cells
-// (as lawLoop selects them) and the constant weights of the wall segments
+// the column, the drag law, the factors of its cells (as lawLoop selects
+// them), for the Re term those of f2, rho_G of the cells and u_G of the
+// faces, and the constant weights of the wall segments
 struct laneLaw
 {
     scalar lo, hi, xc0, rdx, dt, kk0, km1;
     scalar c, Ds0, vol0;
     scalar f10, f11, f12;
     bool hasF1;
+    scalar cRe, f20, f21, f22, r0, r1, r2, g0, g1;
 
     // beta of the weights of stressInterpolation conservative
     scalar beta;
@@ -1327,18 +1331,36 @@ struct laneLaw
 
 // A register of parcels j .. j + Wr - 1 of a chunk in segments kMin,
 // kMin + 1 (Span: both) up to D: the weight w of x~, whether it lies in
-// the upper segment, v, the factor F1 and D_s
+// the upper segment, v, the factor F1 and D_s, and for the Re term the
+// factor F2, Re and (set by the caller) Re^(2/3)
 template<int Wr>
 struct laneParcels
 {
-    simd::lanesOf<Wr, 1> w, vv, F1, Ds;
+    simd::lanesOf<Wr, 1> w, vv, F1, Ds, F2, Re, Re23;
     simd::masksOf<Wr, 1> upper;
 };
 
 
+// Re^(2/3) of the n scalars at a in place (dragLaw::twoThirdsPowerOf) in
+// one vector of n: its operations, split into registers by the compiler,
+// go a register after another, so that the chains of the Newton steps of
+// n/Wr registers overlap in the processor (a register's alone is a chain
+// of about a hundred cycles)
+template<int n>
+mppic1D_lane void twoThirdsPowers(scalar* __restrict__ a)
+{
+    typedef scalar V __attribute__((vector_size(n*sizeof(scalar))));
+    typedef uint64_t U __attribute__((vector_size(n*sizeof(uint64_t))));
+    V Re;
+    std::memcpy(&Re, a, sizeof(Re));
+    const V y = dragLaw::twoThirdsPowerOf<V, U>(Re);
+    std::memcpy(a, &y, sizeof(y));
+}
+
+
 // laneParcels of the register at j, as provisional forms them: the
 // operations of locateUniform, lawLoop (Few) and lawD, in their order
-template<int Wr, bool Span, bool PerRadius, bool InterpEps>
+template<int Wr, bool Span, bool PerRadius, bool Reynolds, bool InterpEps>
 mppic1D_lane laneParcels<Wr> laneFront
 (
     const laneLaw& c,
@@ -1390,14 +1412,35 @@ mppic1D_lane laneParcels<Wr> laneFront
     }
 
     // D_s (lawD: dragLaw::stokesRate, r^2 in single precision)
+    const R rv = PerRadius || Reynolds ? simd::loadFloats<Wr>(r + j) : one;
     if (PerRadius)
     {
-        const R rv = simd::loadFloats<Wr>(r + j);
         p.Ds = b(c.c)/simd::roundedToFloat(rv*rv);
     }
     else
     {
         p.Ds = b(c.Ds0);
+    }
+
+    // The Re term: F2 as F1, Re [31], [32] of the S-weighted rho_G of the
+    // segment's cells and u_G of its face (lawD), Re^(2/3)
+    if (Reynolds)
+    {
+        const R e2lo = select(upper, b(c.f21), b(c.f20));
+        const R e2hi = select(upper, b(c.f22), b(c.f21));
+        if (InterpEps)
+        {
+            p.F2 = {dragLaw::interpolated(e2lo.a, e2hi.a, w.a)};
+        }
+        else
+        {
+            p.F2 = select(up, e2hi, e2lo);
+        }
+        const R rLo = select(upper, b(c.r1), b(c.r0));
+        const R rHi = select(upper, b(c.r2), b(c.r1));
+        const R uG = select(upper, b(c.g1), b(c.g0));
+        const R rhoG = (one - w)*rLo + w*rHi;
+        p.Re = b(c.cRe)*rhoG*simd::magLanes(uG - vv)*rv;
     }
     return p;
 }
@@ -1405,7 +1448,7 @@ mppic1D_lane laneParcels<Wr> laneFront
 
 // D (kept) and the six terms t of the sums of laneParcels p at j (lawD,
 // sumTerms), with Weights the four of the weights after them
-template<int Wr, bool OneVolume, bool Weights>
+template<int Wr, bool Reynolds, bool OneVolume, bool Weights>
 mppic1D_lane void laneBack
 (
     const laneLaw& c,
@@ -1418,7 +1461,8 @@ mppic1D_lane void laneBack
 {
     typedef simd::lanesOf<Wr, 1> R;
     auto b = [](const scalar y) { return simd::broadcastOf<Wr, 1>::value(y); };
-    const R Dv = p.Ds*p.F1;
+    // dragLaw::rate with the Re term
+    const R Dv = Reynolds ? p.Ds*(p.F1 + p.Re23*p.F2) : p.Ds*p.F1;
     simd::memoryOf<Wr, 1>::store(D + j, Dv);
 
     // The terms (sumTerms: dragLaw::faceTerms, theta(x~)'s)
@@ -1469,8 +1513,15 @@ mppic1D_lane void addLaneTerms
 // in passes of one register each (the twelve sums of a register, the
 // constants and the work of a parcel fit the registers of every path;
 // with Weights twenty, beyond the sixteen of avx2 and sse2); the last
-// m mod 8 parcels in lanes 0 .. m mod 8 - 1, one a time
-template<bool Span, bool PerRadius, bool InterpEps, bool OneVolume, bool Weights>
+// m mod 8 parcels in lanes 0 .. m mod 8 - 1, one a time. With the Re term
+// Re^(2/3) of the registers first, in two loops of their own (Re, then
+// Re^(2/3) in vectors of several registers, twoThirdsPowers): the Newton
+// steps are a long chain, which a loop of little else overlaps best
+template
+<
+    bool Span, bool PerRadius, bool Reynolds, bool InterpEps, bool OneVolume,
+    bool Weights
+>
 mppic1D_lane void laneSumsLoop
 (
     const laneLaw& c,
@@ -1487,11 +1538,39 @@ mppic1D_lane void laneSumsLoop
     constexpr int NT =
         Weights ? simdKernels::nWeightedTerms : simdKernels::nTerms;
     const label m8 = m - m % 8;
-    auto front = [&](const label j)
+    scalar Re23[Reynolds ? fusedParcelKernel::maxChunk : 1];
+    auto front = [&](const label j) __attribute__((always_inline))
     {
-        return
-            laneFront<W, Span, PerRadius, InterpEps>(c, j, x, v, r);
+        laneParcels<W> p =
+            laneFront<W, Span, PerRadius, Reynolds, InterpEps>(c, j, x, v, r);
+        if (Reynolds)
+        {
+            p.Re23 = simd::memoryOf<W, 1>::load(Re23 + j);
+        }
+        return p;
     };
+    if (Reynolds)
+    {
+        for (label j = 0; j < m8; j += W)
+        {
+            const laneParcels<W> p =
+                laneFront<W, Span, PerRadius, Reynolds, InterpEps>
+                (
+                    c, j, x, v, r
+                );
+            simd::memoryOf<W, 1>::store(Re23 + j, p.Re);
+        }
+        constexpr int n = 64;
+        label j = 0;
+        for (; j + n <= m8; j += n)
+        {
+            twoThirdsPowers<n>(Re23 + j);
+        }
+        for (; j < m8; j += 8)
+        {
+            twoThirdsPowers<8>(Re23 + j);
+        }
+    }
     for (int h = 0; h < 8; h += W)
     {
         const R zero = simd::broadcastOf<W, 1>::value(0);
@@ -1502,10 +1581,9 @@ mppic1D_lane void laneSumsLoop
             a1[i] = zero;
         }
 
-        // In two stages a register: the front (to Re^(2/3)) of the next
-        // register issued before the back (D, the terms) of this one, so
-        // that their chains of dependent operations (the Newton steps, the
-        // division) overlap in the processor
+        // In two stages a register: the front of the next register issued
+        // before the back (D, the terms) of this one, so that their chains
+        // of dependent operations (the division) overlap in the processor
         if (m8 == 0)
         {
             break;
@@ -1521,7 +1599,7 @@ mppic1D_lane void laneSumsLoop
                 __builtin_prefetch(x + n);
                 __builtin_prefetch(v + n);
                 __builtin_prefetch(D + n, 1);
-                if (PerRadius && j8 % 16 == 0)
+                if ((PerRadius || Reynolds) && j8 % 16 == 0)
                 {
                     __builtin_prefetch(r + n);
                 }
@@ -1529,7 +1607,7 @@ mppic1D_lane void laneSumsLoop
             const laneParcels<W> pNext =
                 j8 + 8 < m8 ? front(j8 + 8 + h) : p;
             R t[simdKernels::nWeightedTerms];
-            laneBack<W, OneVolume, Weights>(c, j8 + h, p, vol, D, t);
+            laneBack<W, Reynolds, OneVolume, Weights>(c, j8 + h, p, vol, D, t);
             addLaneTerms<W, Span, NT>(t, p.upper, a0, a1);
             p = pNext;
         }
@@ -1559,10 +1637,14 @@ mppic1D_lane void laneSumsLoop
             a0[i].a = lanes[0][i][j - m8];
             a1[i].a = lanes[1][i][j - m8];
         }
-        const laneParcels<1> p =
-            laneFront<1, Span, PerRadius, InterpEps>(c, j, x, v, r);
+        laneParcels<1> p =
+            laneFront<1, Span, PerRadius, Reynolds, InterpEps>(c, j, x, v, r);
+        if (Reynolds)
+        {
+            p.Re23.a = dragLaw::twoThirdsPower(p.Re.a);
+        }
         S t[simdKernels::nWeightedTerms];
-        laneBack<1, OneVolume, Weights>(c, j, p, vol, D, t);
+        laneBack<1, Reynolds, OneVolume, Weights>(c, j, p, vol, D, t);
         addLaneTerms<1, Span, NT>(t, p.upper, a0, a1);
         for (int i = 0; i < NT; ++i)
         {
@@ -1619,7 +1701,7 @@ mppic1D_lane void provisionalRange
 
 
 // The sums of a chunk in segments kMin, kMin + 1 in registers
-// (laneSumsLoop), for a drag law without the Re term
+// (laneSumsLoop)
 void laneDragSums
 (
     const simdKernels::column& col,
@@ -1660,6 +1742,20 @@ void laneDragSums
     c.f10 = f1 ? f1[kMin] : 1;
     c.f11 = f1 ? f1[c1] : 1;
     c.f12 = f1 ? f1[c2] : 1;
+
+    // The Re term's entries of cells kMin .. kMin + 2 and faces kMin,
+    // kMin + 1 (N + 1 of them), as lawLoop selects them
+    const scalar* f2 = law.f2;
+    const label u1 = kMin + 1 < N ? kMin + 1 : N;
+    c.cRe = law.cRe;
+    c.f20 = f2 ? f2[kMin] : 0;
+    c.f21 = f2 ? f2[c1] : 0;
+    c.f22 = f2 ? f2[c2] : 0;
+    c.r0 = f2 ? in.rhoG[kMin] : 0;
+    c.r1 = f2 ? in.rhoG[c1] : 0;
+    c.r2 = f2 ? in.rhoG[c2] : 0;
+    c.g0 = f2 ? in.uFace[kMin] : 0;
+    c.g1 = f2 ? in.uFace[u1] : 0;
     c.loFixed = kMin == 0 || kMin == N;
     c.wLo = kMin == 0 ? 1 : 0;
     c.hiFixed = kMin + 1 == N;
@@ -1667,46 +1763,44 @@ void laneDragSums
     c.beta = weights.beta;
 
     const bool span = kMax > kMin;
-    const bool perRadius = law.perRadius && !in.oneRadius;
-    #define callLaneSumsWeights(Span, PerRadius, Interp, OneVolume)          \
+    #define callLaneSumsWeights(Span, PerRadius, Re, Interp, OneVolume)      \
         if (weights.sum)                                                     \
         {                                                                    \
-            laneSumsLoop<Span, PerRadius, Interp, OneVolume, true>           \
+            laneSumsLoop<Span, PerRadius, Re, Interp, OneVolume, true>       \
             (c, m, x, v, r, vol, D, lanes);                                  \
         }                                                                    \
         else                                                                 \
         {                                                                    \
-            laneSumsLoop<Span, PerRadius, Interp, OneVolume, false>          \
+            laneSumsLoop<Span, PerRadius, Re, Interp, OneVolume, false>      \
             (c, m, x, v, r, vol, D, lanes);                                  \
         }
-    #define callLaneSums(Span, PerRadius, Interp)                            \
+    #define callLaneSums(Span, PerRadius, Re, Interp)                        \
         if (oneVolume)                                                       \
         {                                                                    \
-            callLaneSumsWeights(Span, PerRadius, Interp, true)               \
+            callLaneSumsWeights(Span, PerRadius, Re, Interp, true)           \
         }                                                                    \
         else                                                                 \
         {                                                                    \
-            callLaneSumsWeights(Span, PerRadius, Interp, false)              \
+            callLaneSumsWeights(Span, PerRadius, Re, Interp, false)          \
         }
-    #define callLaneSumsSpan(PerRadius)                                      \
+    #define callLaneSumsSpan(PerRadius, Re)                                  \
         if (span && in.interpolateEps)                                       \
         {                                                                    \
-            callLaneSums(true, PerRadius, true)                              \
+            callLaneSums(true, PerRadius, Re, true)                          \
         }                                                                    \
         else if (span)                                                       \
         {                                                                    \
-            callLaneSums(true, PerRadius, false)                             \
+            callLaneSums(true, PerRadius, Re, false)                         \
         }                                                                    \
         else if (in.interpolateEps)                                          \
         {                                                                    \
-            callLaneSums(false, PerRadius, true)                             \
+            callLaneSums(false, PerRadius, Re, true)                         \
         }                                                                    \
         else                                                                 \
         {                                                                    \
-            callLaneSums(false, PerRadius, false)                            \
+            callLaneSums(false, PerRadius, Re, false)                        \
         }
-    if (perRadius) { callLaneSumsSpan(true) }
-    else { callLaneSumsSpan(false) }
+    mppic1D_dragForms(in, callLaneSumsSpan)
     #undef callLaneSumsSpan
     #undef callLaneSums
     #undef callLaneSumsWeights
@@ -1740,11 +1834,9 @@ void dragSums
     scalar lanes[2][simdKernels::nWeightedTerms][8]
 )
 {
-    // Drag without the Re term and x~ in two neighbouring segments (nearly
-    // every chunk of sorted parcels): the sums in registers. (With the Re
-    // term the loops below measured faster: its Newton steps are a long
-    // chain, which they overlap better)
-    if (in.drag && !in.law.f2)
+    // Drag and x~ in two neighbouring segments (nearly every chunk of
+    // sorted parcels): the sums in registers
+    if (in.drag)
     {
         provisionalRange(col, m, x, v, in.dt, kMin, kMax);
         if (kMax - kMin <= 1)

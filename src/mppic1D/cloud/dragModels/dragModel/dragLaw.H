@@ -19,7 +19,7 @@ Class
 Description
     The drag function [6] of a parcel in the one form that the drag models
     (dragModel::D) and the vector kernels of the parcel pass
-    (simdKernels::provisional) both evaluate:
+    (simdKernels::provisional, dragSums) both evaluate:
     \f[
         D = D_s (f_{1,e} + f_{2,e} Re^{2/3}), \quad
         D_s = c/r^2 \textrm{ (or } c\textrm{)}, \quad
@@ -30,11 +30,11 @@ Description
     as stored (single precision; r^2 in single precision too, as the
     models have always formed it).
 
-    Re^(2/3): the models take std::cbrt(Re^2); the kernels twoThirdsPower,
-    a fixed number of Newton steps without a library call or a division,
-    which vectorises on every instruction set and gives the same bits on
-    each (elementwise IEEE operations only), within 1e-15 relative of
-    std::cbrt(Re^2).
+    Re^(2/3): the models take std::cbrt(Re^2); the kernels twoThirdsPower
+    (twoThirdsPowerOf of a scalar or of a vector of them), a fixed number
+    of Newton steps without a library call or a division, which vectorises
+    on every instruction set and gives the same bits on each (elementwise
+    IEEE operations only), within 1e-15 relative of std::cbrt(Re^2).
 
 \*---------------------------------------------------------------------------*/
 
@@ -145,39 +145,50 @@ struct dragLaw
             volDBV = volDB*v;
         }
 
-        #pragma GCC diagnostic pop
-
         //- Re^(2/3) of Re >= +0 (finite) as Re z, z = Re^(-1/3) from the
         //  bits of Re (bits(z) = K - bits(Re)/3, in doubles: exact
         //  integers below 2^52) and four Newton steps z (4 - Re z^3)/3,
         //  which take the guess's 3.5% to round-off (2e-16). Re below
-        //  1e-300 takes the z of 1e-300 (its term is below 1e-200 of D_s)
-        mppic1D_dragInline static scalar twoThirdsPower(const scalar Re)
+        //  1e-300 takes the z of 1e-300 (its term is below 1e-200 of D_s).
+        //  U: the unsigned 64-bit integers of V (uint64_t, or their
+        //  vector), for the bits
+        template<class V, class U>
+        mppic1D_dragInline static V twoThirdsPowerOf(const V& Re)
         {
             const scalar two52 = 4503599627370496.0;
             // Re >= +0: its bits order as its values; below those of
-            // 1e-300 they are taken as 1e-300
-            const uint64_t iMin = 0x01a56e1fc2f8f359ULL;
-            uint64_t i;
+            // 1e-300 they are taken as 1e-300. (In integers: a selection
+            // of doubles the compiler may move past the operations below,
+            // which would then overflow, and trap, in the lanes it drops)
+            const U iMin = U{} + 0x01a56e1fc2f8f359ULL;
+            U i;
             std::memcpy(&i, &Re, sizeof(i));
             i = i < iMin ? iMin : i;
-            scalar R;
+            V R;
             std::memcpy(&R, &i, sizeof(R));
-            uint64_t nb = (i >> 12) | 0x4330000000000000ULL;
-            scalar n;
+            const U nb = (i >> 12) | 0x4330000000000000ULL;
+            V n;
             std::memcpy(&n, &nb, sizeof(n));
-            n -= two52;
-            const scalar q = (scalar(0x553ef0ff289ddULL) - n*(1.0/3.0)) + two52;
-            uint64_t zb;
+            n = n - two52;
+            const V q = (scalar(0x553ef0ff289ddULL) - n*(1.0/3.0)) + two52;
+            U zb;
             std::memcpy(&zb, &q, sizeof(zb));
             zb = (zb & 0xFFFFFFFFFFFFFULL) << 12;
-            scalar z;
+            V z;
             std::memcpy(&z, &zb, sizeof(z));
             z = z*((4 - R*(z*z*z))*(1.0/3.0));
             z = z*((4 - R*(z*z*z))*(1.0/3.0));
             z = z*((4 - R*(z*z*z))*(1.0/3.0));
             z = z*((4 - R*(z*z*z))*(1.0/3.0));
             return Re*z;
+        }
+
+        #pragma GCC diagnostic pop
+
+        //- twoThirdsPowerOf of a scalar
+        mppic1D_dragInline static scalar twoThirdsPower(const scalar Re)
+        {
+            return twoThirdsPowerOf<scalar, uint64_t>(Re);
         }
 };
 
