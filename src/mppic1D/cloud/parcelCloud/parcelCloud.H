@@ -203,6 +203,12 @@ private:
             //  draggedSums for the move of the same step; otherwise empty
             scalarField parcelD_;
 
+            //- With perParcelDrag_: per chunk of chunkSize parcels the
+            //  range kMin, kMax of the segments of its x~ that draggedSums
+            //  found, for the move of the same step (a chunk in one
+            //  segment need not locate its x~ again)
+            labelList chunkRange_;
+
             //- True when nParticle is read per parcel (it varies within
             //  a species; parcelArrays then holds it per parcel on every
             //  processor); otherwise speciesVolume_ holds each parcel's
@@ -381,7 +387,8 @@ private:
                 scalarField* const face[8],
                 scalar* pad,
                 scalar* keptD,
-                const labelList* wanted = nullptr
+                const labelList* wanted = nullptr,
+                label* ranges = nullptr
             ) const;
 
             //- twoPassSums in the vector kernels (perParcelDrag_): the

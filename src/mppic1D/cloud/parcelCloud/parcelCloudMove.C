@@ -208,17 +208,29 @@ void Foam::mppic1D::parcelCloud::draggedMove
         parcelVolumes(0, chunkSize, vol);
     }
 
+    // The segments of each chunk's x~ that draggedSums found: a chunk in
+    // one, with D kept and the stress acceleration not interpolated, is
+    // not located again
+    const bool ranges =
+        D && drag_->active() && !interp
+     && chunkRange_.size() == 2*((n + chunkSize - 1)/chunkSize);
+
     for (label p0 = 0; p0 < n; p0 += chunkSize)
     {
         // Segment of x~, and the D of draggedSums
         const label m = min(label(chunkSize), n - p0);
-        locateKept(kernel, m, x + p0, v + p0, dt, seg, w);
+        const label* kRange = chunkRange_.cdata() + 2*(p0/chunkSize);
+        const bool one = ranges && kRange[0] == kRange[1];
+        if (!one)
+        {
+            locateKept(kernel, m, x + p0, v + p0, dt, seg, w);
+        }
         label kNewRange[2];
         kernels.moveDragged
         (
-            kernel.uniform(), m, x + p0, v + p0, seg, w,
+            kernel.uniform(), m, x + p0, v + p0, one ? nullptr : seg, w,
             D ? D + p0 : nullptr, radii ? parcels_.radii(p0, m, r) : r, in,
-            kNew, wNew, kNewRange, vMax
+            one ? kRange[0] : 0, kNew, wNew, kNewRange, vMax
         );
 
         // theta^{n+1} [23] for the next step

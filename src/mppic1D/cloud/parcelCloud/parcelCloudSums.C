@@ -252,7 +252,8 @@ void Foam::mppic1D::parcelCloud::kernelSums
     scalarField* const face[8],
     scalar* pad,
     scalar* keptD,
-    const labelList* wanted
+    const labelList* wanted,
+    label* ranges
 ) const
 {
     const label n = parcels_.size();
@@ -355,6 +356,11 @@ void Foam::mppic1D::parcelCloud::kernelSums
             vol, oneVolume, in, weighted, seg, w,
             keptD ? keptD + p0 : chunkD, kMin, kMax, t, lanes
         );
+        if (ranges)
+        {
+            ranges[2*(p0/chunkSize)] = kMin;
+            ranges[2*(p0/chunkSize) + 1] = kMax;
+        }
         if (kMax - kMin <= 1)
         {
             for (label h = 0; h <= kMax - kMin; ++h)
@@ -414,11 +420,12 @@ void Foam::mppic1D::parcelCloud::draggedSums
     // D kept for the move, unless the move forms it again
     const bool keep = !moveFormsDrag();
     parcelD_.setSize(keep ? parcels_.size() : 0);
+    chunkRange_.setSize(2*((parcels_.size() + chunkSize - 1)/chunkSize));
 
     kernelSums
     (
         gas, dt, weights, beta, face, padTheta_.data(),
-        keep ? parcelD_.data() : nullptr
+        keep ? parcelD_.data() : nullptr, nullptr, chunkRange_.data()
     );
 
     completeSums(dt, sums);

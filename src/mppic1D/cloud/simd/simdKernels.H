@@ -188,12 +188,14 @@ struct simdKernels
     //  r[0] alone where the parcels share one) and [19] of m parcels,
     //  reflected at the walls; the segment and weight of x^{n+1}, the
     //  range kNewRange of those segments and the largest |v^{n+1}| so far
-    //  in eight lanes
+    //  in eight lanes. k null: every x~ in segment kOne, D given and
+    //  the stress acceleration not interpolated (k and w not read)
     void (*moveDragged)
     (
         const column&, const label m, scalar* x, scalar* v, const label* k,
         const scalar* w, const scalar* D, const float* r, const draggedMove&,
-        label* kNew, scalar* wNew, label kNewRange[2], scalar* vMax
+        const label kOne, label* kNew, scalar* wNew, label kNewRange[2],
+        scalar* vMax
     );
 
     //- The sums of m > 0 parcels of the drag per parcel on a uniform

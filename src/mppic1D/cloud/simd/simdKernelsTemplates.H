@@ -1080,8 +1080,8 @@ mppic1D_lane void interpolatedLawLoop
 // acceleration interpolated within the segment where asked, [35] coded
 // with 1/(1 + dt D) and dt D/(1 + dt D) (D = 1e20 stays finite), and the
 // reflection at the walls; the segments k of x~ in kMin .. kMin + 1 (Few)
-// or anywhere
-template<bool Few, bool Drag, bool Interpolate>
+// or anywhere, or all kMin (One: k not read)
+template<bool Few, bool Drag, bool Interpolate, bool One>
 mppic1D_lane void moveDraggedLoop
 (
     const label m,
@@ -1112,7 +1112,7 @@ mppic1D_lane void moveDraggedLoop
     #pragma GCC ivdep
     for (label j = 0; j < m; ++j)
     {
-        const label kj = k[j];
+        const label kj = One ? kMin : k[j];
         scalar ak = entry<Few>(acc, kj, kMin, a0, a1, a1);
         if (Interpolate)
         {
@@ -1152,6 +1152,7 @@ void moveDragged
     const scalar* __restrict__ D,
     const float* __restrict__ r,
     const simdKernels::draggedMove& in,
+    const label kOne,
     label* __restrict__ kNew,
     scalar* __restrict__ wNew,
     label kNewRange[2],
@@ -1166,8 +1167,17 @@ void moveDragged
     {
         prefetchNext(D, 0, m);
     }
-    label kMin, kMax;
-    segmentRange(m, k, kMin, kMax);
+    label kMin = kOne, kMax = kOne;
+    if (k)
+    {
+        segmentRange(m, k, kMin, kMax);
+    }
+    else
+    {
+        // The next chunk's x and v asked for, as the locate would have
+        prefetchNext(x, 0, m);
+        prefetchNext(v, 0, m);
+    }
     const bool few = kMax - kMin <= 1;
 
     // D of the sums formed again, without the Re term and with the void
@@ -1189,13 +1199,15 @@ void moveDragged
         D = formed;
     }
 
-    #define callMoveDraggedLoop(Few, Drag, Interp)                           \
-        moveDraggedLoop<Few, Drag, Interp>(m, x, v, k, w, D, kMin, col, in)
+    #define callMoveDraggedLoop(Few, Drag, Interp, One)                      \
+        moveDraggedLoop<Few, Drag, Interp, One>                              \
+        (m, x, v, k, w, D, kMin, col, in)
     #define callMoveDraggedFew(Drag, Interp)                                 \
-        if (few) callMoveDraggedLoop(true, Drag, Interp);                    \
-        else callMoveDraggedLoop(false, Drag, Interp);
+        if (few) callMoveDraggedLoop(true, Drag, Interp, false);             \
+        else callMoveDraggedLoop(false, Drag, Interp, false);
 
-    if (in.drag && in.accLo) { callMoveDraggedFew(true, true) }
+    if (!k) { callMoveDraggedLoop(true, true, false, true); }
+    else if (in.drag && in.accLo) { callMoveDraggedFew(true, true) }
     else if (in.drag) { callMoveDraggedFew(true, false) }
     else if (in.accLo) { callMoveDraggedFew(false, true) }
     else { callMoveDraggedFew(false, false) }
