@@ -156,14 +156,17 @@ struct dragLaw
         mppic1D_dragInline static V twoThirdsPowerOf(const V& Re)
         {
             const scalar two52 = 4503599627370496.0;
-            // Re >= +0: its bits order as its values; below those of
-            // 1e-300 they are taken as 1e-300. (In integers: a selection
-            // of doubles the compiler may move past the operations below,
-            // which would then overflow, and trap, in the lanes it drops)
+            // Re >= +0: its bits order as its values (below 2^63); below
+            // those of 1e-300 they are taken as 1e-300: i - iMin wraps to
+            // the top bit, which selects iMin. (In integer operations
+            // without a comparison: a selection of doubles the compiler
+            // may move past the operations below, which then overflow, and
+            // trap, in the lanes it drops; one of unsigned integers it
+            // makes scalar in vectors wider than a register)
             const U iMin = U{} + 0x01a56e1fc2f8f359ULL;
             U i;
             std::memcpy(&i, &Re, sizeof(i));
-            i = i < iMin ? iMin : i;
+            i = i + ((iMin - i) & (U{} - ((i - iMin) >> 63)));
             V R;
             std::memcpy(&R, &i, sizeof(R));
             const U nb = (i >> 12) | 0x4330000000000000ULL;
