@@ -239,6 +239,24 @@ void Foam::mppic1D::parcelCloud::parcelVolumes
         std::fill(vol, vol + m, speciesVolume_[0]);
         return;
     }
+
+    // Radius per parcel, with nParticle per parcel or one species: in the
+    // vector kernels (the operations of parcelArrays::volumes)
+    if
+    (
+        m > 0 && parcels_.radiusPerParcel()
+     && (parcels_.numberPerParcel() || speciesVolume_.size() == 1)
+    )
+    {
+        float r[1];
+        const scalar* nP = parcels_.nParticleData();
+        simdKernels::active().volumes
+        (
+            m, nP ? nP + p0 : nullptr, nP ? 0 : parcels_.nParticle(p0),
+            parcels_.radii(p0, m, r), vol
+        );
+        return;
+    }
     parcels_.volumes(p0, m, vol);
 }
 

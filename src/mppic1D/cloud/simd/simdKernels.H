@@ -51,6 +51,7 @@ SourceFiles
 #include "fusedParcelKernel.H"
 #include "dragLaw.H"
 #include "parcelForcing.H"
+#include "parcelArrays.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -216,6 +217,14 @@ struct simdKernels
         scalar* w, scalar* D, label& kMin, label& kMax,
         scalar t[nWeightedTerms - 1][fusedParcelKernel::maxChunk],
         scalar lanes[2][nWeightedTerms][8]
+    );
+
+    //- parcelArrays::volumes of m parcels of nParticle nP (null: n0 for
+    //  all) and radius r as stored: parcelArrays::volumeOf each
+    void (*volumes)
+    (
+        const label m, const scalar* nP, const scalar n0, const float* r,
+        scalar* vol
     );
 
     //- mppicColumn::sorted on a uniform column: the number of parcels

@@ -2087,6 +2087,36 @@ void faceVolumes
 }
 
 
+// parcelArrays::volumes: volumeOf each parcel (a loop of this path's
+// registers; nParticle per parcel or one)
+void volumes
+(
+    const label m,
+    const scalar* __restrict__ nP,
+    const scalar n0,
+    const float* __restrict__ r,
+    scalar* __restrict__ vol
+)
+{
+    if (nP)
+    {
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
+        {
+            vol[j] = parcelArrays::volumeOf(nP[j], r[j]);
+        }
+    }
+    else
+    {
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
+        {
+            vol[j] = parcelArrays::volumeOf(n0, r[j]);
+        }
+    }
+}
+
+
 // mppicColumn::sorted: sort keys chunk by chunk in loops without branches
 // (vectorised)
 label descents
@@ -2129,7 +2159,7 @@ const Foam::mppic1D::simdKernels Foam::mppic1D::mppic1D_simdTable
 {
     mppic1D_simdName, mppic1D_simdWidth, moveUniform, moveInLanes,
     thetaSegments, thetaVolumes, faceSegments, faceVolumes, provisional,
-    moveDragged, dragSums, descents
+    moveDragged, dragSums, volumes, descents
 };
 
 
