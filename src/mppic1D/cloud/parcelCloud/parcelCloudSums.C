@@ -240,6 +240,24 @@ void Foam::mppic1D::parcelCloud::parcelVolumes
         std::fill(vol, vol + m, speciesVolume_[0]);
         return;
     }
+
+    // Radius per parcel, with nParticle per parcel or one species: in the
+    // vector kernels (the operations of parcelArrays::volumes)
+    if
+    (
+        m > 0 && parcels_.radiusPerParcel()
+     && (parcels_.numberPerParcel() || speciesVolume_.size() == 1)
+    )
+    {
+        float r[1];
+        const scalar* nP = parcels_.nParticleData();
+        simdKernels::active().volumes
+        (
+            m, nP ? nP + p0 : nullptr, nP ? 0 : parcels_.nParticle(p0),
+            parcels_.radii(p0, m, r), vol
+        );
+        return;
+    }
     parcels_.volumes(p0, m, vol);
 }
 
@@ -270,7 +288,8 @@ void Foam::mppic1D::parcelCloud::kernelSums
     scalarField* const face[8],
     scalar* pad,
     scalar* keptD,
-    const labelList* wanted
+    const labelList* wanted,
+    label* ranges
 ) const
 {
     const label n = parcels_.size();
@@ -367,6 +386,12 @@ void Foam::mppic1D::parcelCloud::kernelSums
             vol, oneVolume, in, weighted, seg, w,
             keptD ? keptD + p : chunkD, kMin, kMax, t, lanes
         );
+        if (ranges)
+        {
+            // (asked for without wanted only: p is a chunk's first parcel)
+            ranges[2*(p/chunkSize)] = kMin;
+            ranges[2*(p/chunkSize) + 1] = kMax;
+        }
         if (kMax - kMin <= 1)
         {
             for (label h = 0; h <= kMax - kMin; ++h)
@@ -488,11 +513,12 @@ void Foam::mppic1D::parcelCloud::draggedSums
     // D kept for the move, unless the move forms it again
     const bool keep = !moveFormsDrag();
     parcelD_.setSize(keep ? parcels_.size() : 0);
+    chunkRange_.setSize(2*((parcels_.size() + chunkSize - 1)/chunkSize));
 
     kernelSums
     (
         gas, dt, weights, beta, face, padTheta_.data(),
-        keep ? parcelD_.data() : nullptr
+        keep ? parcelD_.data() : nullptr, nullptr, chunkRange_.data()
     );
 
     completeSums(dt, sums);
