@@ -354,18 +354,18 @@ def main():
     paths = []
     for n in [10**6] + ([] if quick else [10**7]):
         steps = max(25, min(200, int(3e7/n)))
-        for coupling, path in [("face", p) for p in
+        for cpl, path in [("face", p) for p in
                                ("avx512", "avx2", "sse2", "scalar")] \
                 + [("default", p) for p in ("avx512", "avx2")]:
-            case = setup("benchpath_%d_%s_%s" % (n, path, coupling), 50, n,
-                         steps, cloud=PAPER if coupling == "face" else {})
+            case = setup("benchpath_%d_%s_%s" % (n, path, cpl), 50, n,
+                         steps, cloud=PAPER if cpl == "face" else {})
             out = timed_on(case, path)
             if out is None:
                 continue        # a path this processor cannot run
             ns = parse_timing(out)[0]
-            b = BYTES[coupling]/bw*1e9
+            b = BYTES[cpl]/bw*1e9
             paths.append({"parcels": n, "path": loop_path(out),
-                          "coupling": coupling, "bytes": BYTES[coupling],
+                          "coupling": cpl, "bytes": BYTES[cpl],
                           "nsPerParcelStep": ns, "fastest": fastest_step(out),
                           "boundNs": b, "ratio": ns/b,
                           "ratioFastest": fastest_step(out)/b})
