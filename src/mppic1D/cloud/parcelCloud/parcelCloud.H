@@ -369,7 +369,7 @@ private:
             ) const;
 
             //- Whether the weight pass skips the chunks and blocks of
-            //  parcels that cannot lie in a wanted segment (the default;
+            //  parcels that lie in no wanted segment (the default;
             //  MPPIC_WEIGHT_SKIP=off: not, for the tests; another value
             //  stops with a FatalError)
             static bool weightSkips();
@@ -383,8 +383,7 @@ private:
             //  into keptD (null: not kept); with wanted (per segment 0 ..
             //  N, the count of wanted segments up to and including it) a
             //  chunk, or a block of 32 parcels of it, is skipped whose x~
-            //  (unreflected) all lie inside the column in segments none of
-            //  which is wanted
+            //  all lie in segments none of which is wanted
             void kernelSums
             (
                 const columnGas& gas,

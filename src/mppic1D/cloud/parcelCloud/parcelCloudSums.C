@@ -354,19 +354,13 @@ void Foam::mppic1D::parcelCloud::kernelSums
     const simdKernels::weightInputs weighted{weights, beta};
     const fusedParcelKernel kernel(column_);
 
-    // Whether none of the x~ [24] of parcels p .. p + mm - 1 can lie in a
-    // wanted segment: the range of x~ before any reflection, inside the
-    // column, bounds their segments to one either side (the kernels
-    // locate a position on a segment's end by their own arithmetic)
-    const scalar xLo = column_.xMin(), xHi = column_.xMax();
+    // Whether none of the x~ [24] of parcels p .. p + mm - 1 lies in a
+    // wanted segment: the range of their segments, as the sums locate
+    // them (simdKernels::segmentRange)
     auto skippable = [&](const label p, const label mm)
     {
-        scalar lo, hi;
-        kernels.advancedRange(mm, x + p, v + p, dt, lo, hi);
-        if (lo < xLo || hi > xHi) return false;
-        const label N = column_.nCells();
-        const label k0 = max(column_.segment(lo) - 1, label(0));
-        const label k1 = min(column_.segment(hi) + 1, N);
+        label k0, k1;
+        kernels.segmentRange(kernel.uniform(), mm, x + p, v + p, dt, k0, k1);
         return (*wanted)[k1] - (k0 > 0 ? (*wanted)[k0 - 1] : 0) == 0;
     };
 

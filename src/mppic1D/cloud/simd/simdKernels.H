@@ -219,12 +219,13 @@ struct simdKernels
         scalar lanes[2][nWeightedTerms][8]
     );
 
-    //- The range lo .. hi of the x~ [24] = x + v dt of m > 0 parcels,
-    //  before any reflection
-    void (*advancedRange)
+    //- On a uniform column, the range kMin .. kMax of the segments of
+    //  the x~ [24] of m > 0 parcels (reflected at the walls), as the sums
+    //  locate them
+    void (*segmentRange)
     (
-        const label m, const scalar* x, const scalar* v, const scalar dt,
-        scalar& lo, scalar& hi
+        const column&, const label m, const scalar* x, const scalar* v,
+        const scalar dt, label& kMin, label& kMax
     );
 
     //- parcelArrays::volumes of m parcels of nParticle nP (null: n0 for

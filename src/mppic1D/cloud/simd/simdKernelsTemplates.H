@@ -2087,46 +2087,20 @@ void faceVolumes
 }
 
 
-// The range lo .. hi of x~ [24] = x + v dt of m > 0 parcels before any
-// reflection: lanes of running minima and maxima (exact in any order),
-// folded at the end
-void advancedRange
+// provisionalRange of m > 0 parcels, for the weight pass's check of a
+// chunk (parcelCloud::kernelSums): the segments the sums would give them
+void segmentRange
 (
+    const simdKernels::column& col,
     const label m,
     const scalar* __restrict__ x,
     const scalar* __restrict__ v,
     const scalar dt,
-    scalar& lo,
-    scalar& hi
+    label& kMin,
+    label& kMax
 )
 {
-    const L dtL = simd::broadcast<W>(dt);
-    L lo8 = simd::broadcast<W>(GREAT);
-    L hi8 = simd::broadcast<W>(-GREAT);
-    label j8 = 0;
-    for (; j8 + 8 <= m; j8 += 8)
-    {
-        const L xt =
-            advanced(simd::load<W>(x + j8), simd::load<W>(v + j8), dtL);
-        lo8 = simd::minLanes(lo8, xt);
-        hi8 = simd::maxLanes(hi8, xt);
-    }
-    scalar l8[8], h8[8];
-    simd::store(l8, lo8);
-    simd::store(h8, hi8);
-    for (; j8 < m; ++j8)
-    {
-        const scalar xt = advanced(x[j8], v[j8], dt);
-        l8[0] = xt < l8[0] ? xt : l8[0];
-        h8[0] = xt > h8[0] ? xt : h8[0];
-    }
-    lo = l8[0];
-    hi = h8[0];
-    for (label l = 1; l < 8; ++l)
-    {
-        lo = l8[l] < lo ? l8[l] : lo;
-        hi = h8[l] > hi ? h8[l] : hi;
-    }
+    provisionalRange(col, m, x, v, dt, kMin, kMax);
 }
 
 
@@ -2202,7 +2176,7 @@ const Foam::mppic1D::simdKernels Foam::mppic1D::mppic1D_simdTable
 {
     mppic1D_simdName, mppic1D_simdWidth, moveUniform, moveInLanes,
     thetaSegments, thetaVolumes, faceSegments, faceVolumes, provisional,
-    moveDragged, dragSums, advancedRange, volumes, descents
+    moveDragged, dragSums, segmentRange, volumes, descents
 };
 
 
