@@ -25,6 +25,8 @@ Description
 
 #include "scalarField.H"
 #include "Pstream.H"
+#include "SubList.H"
+#include <initializer_list>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -40,6 +42,36 @@ inline void sumOverProcessors(scalarField& f)
     {
         Pstream::listCombineGather(f, plusEqOp<scalar>());
         Pstream::listCombineScatter(f);
+    }
+}
+
+
+//- Sum several fields over the processors in one message, entry by entry
+//  (the same sums as each on its own; no-op in serial)
+inline void sumOverProcessors(std::initializer_list<scalarField*> fields)
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    label n = 0;
+    for (const scalarField* f : fields)
+    {
+        n += f->size();
+    }
+    scalarField all(n);
+    label o = 0;
+    for (const scalarField* f : fields)
+    {
+        SubList<scalar>(all, f->size(), o) = *f;
+        o += f->size();
+    }
+    sumOverProcessors(all);
+    o = 0;
+    for (scalarField* f : fields)
+    {
+        *f = SubList<scalar>(all, f->size(), o);
+        o += f->size();
     }
 }
 

@@ -249,7 +249,7 @@ void Foam::mppic1D::parcelCloud::parcelVolumes
      && (parcels_.numberPerParcel() || speciesVolume_.size() == 1)
     )
     {
-        float r[1];
+        float r[1];     // (radii per parcel: the stored ones, r unused)
         const scalar* nP = parcels_.nParticleData();
         simdKernels::active().volumes
         (
@@ -456,22 +456,24 @@ void Foam::mppic1D::parcelCloud::kernelSums
         {
             continue;
         }
-        for (label b = 0; b < m;)
+        // Each block checked once; a run of blocks summed at its end
+        label run0 = -1;
+        for (label b = 0; b < m; b += block)
         {
-            while (b < m && skippable(p0 + b, min(block, m - b)))
+            const bool skip = skippable(p0 + b, min(block, m - b));
+            if (!skip && run0 < 0)
             {
-                b += block;
+                run0 = b;
             }
-            label e = b;
-            while (e < m && !skippable(p0 + e, min(block, m - e)))
+            else if (skip && run0 >= 0)
             {
-                e += block;
+                sumParcels(p0 + run0, b - run0);
+                run0 = -1;
             }
-            if (e > b)
-            {
-                sumParcels(p0 + b, min(e, m) - b);
-            }
-            b = e;
+        }
+        if (run0 >= 0)
+        {
+            sumParcels(p0 + run0, m - run0);
         }
     }
     close();
@@ -562,33 +564,10 @@ void Foam::mppic1D::parcelCloud::completeSums
     }
 
     // Parallel: every processor adds its parcels' share; one message
-    if (Pstream::parRun())
-    {
-        scalarField all(N + 2 + 5*(N + 1));
-        SubList<scalar>(all, N + 2, 0) = padTheta_;
-        label o = N + 2;
-        for
-        (
-            const scalarField* f
-          : {&sVol, &sB, &sDB, &sums.momentumDB, &sums.forceDB}
-        )
-        {
-            SubList<scalar>(all, N + 1, o) = *f;
-            o += N + 1;
-        }
-        sumOverProcessors(all);
-        padTheta_ = SubList<scalar>(all, N + 2, 0);
-        o = N + 2;
-        for
-        (
-            scalarField* f
-          : {&sVol, &sB, &sDB, &sums.momentumDB, &sums.forceDB}
-        )
-        {
-            *f = SubList<scalar>(all, N + 1, o);
-            o += N + 1;
-        }
-    }
+    sumOverProcessors
+    (
+        {&padTheta_, &sVol, &sB, &sDB, &sums.momentumDB, &sums.forceDB}
+    );
 
     // theta(x~) [40]
     const scalar A = column_.area();
@@ -642,28 +621,21 @@ void Foam::mppic1D::parcelCloud::completeWeightSums(parcelSums& sums) const
 {
     // The half cells' parcels are left out, as of [A1]-[A6]
     const label N = column_.nCells();
-    scalarField* const weighted[4] =
-        {&sums.volumeLo, &sums.volumeHi, &sums.volumeBLo, &sums.volumeBHi};
-    for (scalarField* s : weighted)
+    for
+    (
+        scalarField* s
+      : {&sums.volumeLo, &sums.volumeHi, &sums.volumeBLo, &sums.volumeBHi}
+    )
     {
         (*s)[0] = 0;
         (*s)[N] = 0;
     }
 
     // Parallel: every processor adds its parcels' share; one message
-    if (Pstream::parRun())
-    {
-        scalarField all(4*(N + 1));
-        for (label i = 0; i < 4; ++i)
-        {
-            SubList<scalar>(all, N + 1, i*(N + 1)) = *weighted[i];
-        }
-        sumOverProcessors(all);
-        for (label i = 0; i < 4; ++i)
-        {
-            *weighted[i] = SubList<scalar>(all, N + 1, i*(N + 1));
-        }
-    }
+    sumOverProcessors
+    (
+        {&sums.volumeLo, &sums.volumeHi, &sums.volumeBLo, &sums.volumeBHi}
+    );
 }
 
 
