@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 #include "blockPentadiagonal2.H"
 #include "blockRelativeResidual.H"
+#include "blockInverse2.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -32,6 +33,9 @@ void Foam::mppic1D::blockPentadiagonal2::resize(const label n)
     for (label b = 0; b <= 2*bandwidth; ++b)
     {
         band_[b].setSize(n, Zero);
+    }
+    for (label b = 0; b < bandwidth; ++b)
+    {
         work_[b].setSize(n, Zero);
     }
     source_.setSize(n, Zero);
@@ -45,49 +49,89 @@ void Foam::mppic1D::blockPentadiagonal2::solve(Field<vector2D>& x)
     x.setSize(n);
     if (!n) return;
 
-    // Elimination in a copy of the band: row i's blocks left of the
-    // diagonal are removed with the rows above it, which then hold the
-    // diagonal block and two to its right
-    const label bw = bandwidth;
-    for (label b = 0; b <= 2*bw; ++b)
-    {
-        work_[b] = band_[b];
-    }
-    y_ = source_;
-    Field<tensor2D>* a = work_ + bw;    // a[o][i]: row i, column i + o
+    // Elimination row by row, without pivoting: row i, final once the
+    // rows above it have removed its blocks left of the diagonal, is
+    // scaled by its diagonal's inverse (blockInverse2: one division) to
+    // U1_i, U2_i, y_i, and removes its column from rows i + 1, i + 2. Of
+    // the band, the elimination changes the diagonal and the first blocks
+    // either side of it in the two rows below the one being scaled: those
+    // rows' blocks are kept in registers (D1, E1, s1 of row i + 1; L2, D2,
+    // s2 of row i + 2), the band read once
+    const tensor2D* __restrict__ Am2 = band_[0].cdata();
+    const tensor2D* __restrict__ Am1 = band_[1].cdata();
+    const tensor2D* __restrict__ A0 = band_[2].cdata();
+    const tensor2D* __restrict__ Ap1 = band_[3].cdata();
+    const tensor2D* __restrict__ Ap2 = band_[4].cdata();
+    const vector2D* __restrict__ R = source_.cdata();
+    tensor2D* __restrict__ U1 = work_[0].data();
+    tensor2D* __restrict__ U2 = work_[1].data();
+    vector2D* __restrict__ y = y_.data();
 
-    for (label i = 0; i < n; ++i)
+    // Row i: D0 (diagonal), E0 (first block right of it), s0 (source);
+    // row i + 1: L1 (block in column i), D1, s1 (E1 is Ap1 until row i
+    // removes its column)
+    tensor2D D0 = A0[0], E0 = n > 1 ? Ap1[0] : tensor2D(Zero);
+    vector2D s0 = R[0];
+    tensor2D L1(Zero), D1(Zero);
+    vector2D s1(Zero);
+    if (n > 1)
     {
-        // Row i is final: scale it by its diagonal's inverse
-        const tensor2D Dinv = inv(a[0][i]);
-        for (label o = 1; o <= bw && i + o < n; ++o)
-        {
-            a[o][i] = Dinv & a[o][i];
-        }
-        y_[i] = Dinv & y_[i];
-
-        // Rows i + 1, i + 2 lose their block in column i
-        for (label r = 1; r <= bw && i + r < n; ++r)
-        {
-            const tensor2D f = a[-r][i + r];
-            for (label o = 1; o <= bw && i + o < n; ++o)
-            {
-                // Column i + o of row i + r: offset o - r
-                a[o - r][i + r] -= f & a[o][i];
-            }
-            y_[i + r] -= f & y_[i];
-        }
+        L1 = Am1[1];
+        D1 = A0[1];
+        s1 = R[1];
     }
+
+    // Rows with two rows below them
+    label i = 0;
+    for (; i < n - 2; ++i)
+    {
+        const blockInverse2 Dinv(D0);
+        const tensor2D u1 = Dinv & E0;
+        const tensor2D u2 = Dinv & Ap2[i];
+        const vector2D yi = Dinv & s0;
+        U1[i] = u1;
+        U2[i] = u2;
+        y[i] = yi;
+
+        // Row i + 1 loses L1, row i + 2 its block in column i
+        const tensor2D& L2 = Am2[i + 2];
+        D0 = D1 - (L1 & u1);
+        E0 = Ap1[i + 1] - (L1 & u2);
+        s0 = s1 - (L1 & yi);
+        L1 = Am1[i + 2] - (L2 & u1);
+        D1 = A0[i + 2] - (L2 & u2);
+        s1 = R[i + 2] - (L2 & yi);
+    }
+
+    // The last two rows: U2 of neither, U1 of the first
+    if (i == n - 2)
+    {
+        const blockInverse2 Dinv(D0);
+        const tensor2D u1 = Dinv & E0;
+        const vector2D yi = Dinv & s0;
+        U1[i] = u1;
+        y[i] = yi;
+        D0 = D1 - (L1 & u1);
+        s0 = s1 - (L1 & yi);
+        ++i;
+    }
+    y[i] = blockInverse2(D0) & s0;
 
     // Back substitution
-    for (label i = n - 1; i >= 0; --i)
+    vector2D x1 = y[n - 1], x2(Zero);
+    x[n - 1] = x1;
+    if (n > 1)
     {
-        vector2D xi = y_[i];
-        for (label o = 1; o <= bw && i + o < n; ++o)
-        {
-            xi -= a[o][i] & x[i + o];
-        }
-        x[i] = xi;
+        x2 = x1;
+        x1 = y[n - 2] - (U1[n - 2] & x2);
+        x[n - 2] = x1;
+    }
+    for (label j = n - 3; j >= 0; --j)
+    {
+        const vector2D xj = y[j] - (U1[j] & x1) - (U2[j] & x2);
+        x[j] = xj;
+        x2 = x1;
+        x1 = xj;
     }
 }
 
@@ -99,14 +143,31 @@ Foam::scalar Foam::mppic1D::blockPentadiagonal2::relativeResidual
 {
     const label n = source_.size();
     const label bw = bandwidth;
+    const tensor2D* __restrict__ A[2*bandwidth + 1];
+    for (label b = 0; b <= 2*bw; ++b)
+    {
+        A[b] = band_[b].cdata();
+    }
+    const vector2D* __restrict__ X = x.cdata();
     auto rowResidual = [&](const label i)
     {
+        // (the rows away from the ends without the tests of the column)
         vector2D Ax = Zero;
-        for (label o = -bw; o <= bw; ++o)
+        if (i >= bw && i < n - bw)
         {
-            if (i + o >= 0 && i + o < n)
+            for (label o = -bw; o <= bw; ++o)
             {
-                Ax += band_[o + bw][i] & x[i + o];
+                Ax += A[o + bw][i] & X[i + o];
+            }
+        }
+        else
+        {
+            for (label o = -bw; o <= bw; ++o)
+            {
+                if (i + o >= 0 && i + o < n)
+                {
+                    Ax += A[o + bw][i] & X[i + o];
+                }
             }
         }
         return source_[i] - Ax;

@@ -67,8 +67,9 @@ private:
         //- Right-hand side
         Field<vector2D> source_;
 
-        //- Work space of the elimination
-        Field<tensor2D> work_[2*bandwidth + 1];
+        //- Work space of the elimination: the blocks right of the
+        //  diagonal and the source, scaled by the diagonal's inverse
+        Field<tensor2D> work_[bandwidth];
         Field<vector2D> y_;
 
 

@@ -17,6 +17,7 @@ License
 
 #include "blockTridiagonal2.H"
 #include "blockRelativeResidual.H"
+#include "blockInverse2.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -46,32 +47,26 @@ void Foam::mppic1D::blockTridiagonal2::solve(Field<vector2D>& x)
     if (!n) return;
 
     // Forward elimination: with P_i = D_i - L_i work_{i-1},
-    // work_i = P_i^-1 U_i and y_i = P_i^-1 (R_i - L_i y_{i-1}); the last
-    // row's work and y stay in registers for the next. P^-1 = adj(P)/det P,
-    // with one division a row: adj(P) U and adj(P) r are formed while
-    // the reciprocal of det P is (the chain from row to row is the
-    // latency of the solve)
-    auto eliminate = [](const tensor2D& P, const tensor2D& U,
-        const vector2D& r, tensor2D& w, vector2D& y)
-    {
-        const tensor2D adj(P.yy(), -P.xy(), -P.yx(), P.xx());
-        const scalar rDet = 1/det(P);
-        w = (adj & U)*rDet;
-        y = (adj & r)*rDet;
-    };
+    // work_i = P_i^-1 U_i and y_i = P_i^-1 (R_i - L_i y_{i-1}) (one
+    // division a row, blockInverse2); the last row's work and y stay in
+    // registers for the next
     tensor2D w;
     vector2D y;
-    eliminate(diag_[0], upper_[0], source_[0], w, y);
+    {
+        const blockInverse2 Pinv(diag_[0]);
+        w = Pinv & upper_[0];
+        y = Pinv & source_[0];
+    }
     work_[0] = w;
     y_[0] = y;
 
     for (label i = 1; i < n; ++i)
     {
         const tensor2D& Li = lower_[i];
-        eliminate
-        (
-            diag_[i] - (Li & w), upper_[i], source_[i] - (Li & y), w, y
-        );
+        const blockInverse2 Pinv(diag_[i] - (Li & w));
+        const vector2D r(source_[i] - (Li & y));
+        w = Pinv & upper_[i];
+        y = Pinv & r;
         work_[i] = w;
         y_[i] = y;
     }
