@@ -67,7 +67,12 @@ Foam::mppic1D::gridSystem::gridSystem
         f->setSize(N + 1, Zero);
     }
     system_.resize(N);
-    for (scalarField* f : {&invThetaStar_, &m0W_, &q0W_})
+    for
+    (
+        scalarField* f
+      : {&invThetaStar_, &m0W_, &q0W_, &faceDTau_, &faceGHi_, &faceGLo_,
+         &faceWM_, &stressAcc_}
+    )
     {
         f->setSize(N + 1, Zero);
     }
@@ -340,9 +345,30 @@ void Foam::mppic1D::gridSystem::assembleFiltered
     const scalarField& h = column_.h();
     const bool gasActive = gas.active();
     const scalar rdtS = dt/cloud.rhoS();
-    const scalarField& G = G_;
-    const scalarField& t0 = tau0_;
     const scalarField& inv = invThetaStar_;
+
+    // Per interior face f: (tau0_f - tau0_{f-1})/h_f, G_f/h_f, G_{f-1}/h_f
+    // (each face is felt by up to three segments) and, per face k,
+    // dt/(1 + dt A_k); every divisor positive (a loop the compiler
+    // vectorises). The end faces carry no weight (folded onto faces 1 and
+    // N-1)
+    {
+        const scalar* __restrict__ hF = h.cdata();
+        const scalar* __restrict__ G = G_.cdata();
+        const scalar* __restrict__ t0 = tau0_.cdata();
+        const scalar* __restrict__ A = coeffA_.cdata();
+        scalar* __restrict__ dTau = faceDTau_.data();
+        scalar* __restrict__ GHi = faceGHi_.data();
+        scalar* __restrict__ GLo = faceGLo_.data();
+        scalar* __restrict__ wM = faceWM_.data();
+        for (label f = 1; f < N; ++f)
+        {
+            dTau[f] = (t0[f] - t0[f - 1])/hF[f];
+            GHi[f] = G[f]/hF[f];
+            GLo[f] = G[f - 1]/hF[f];
+            wM[f] = dt/(1 + dt*A[f]);
+        }
+    }
 
     for (label k = 1; k < N; ++k)
     {
@@ -357,7 +383,7 @@ void Foam::mppic1D::gridSystem::assembleFiltered
         }
         const scalar Ac = coeffA_[k];
         const scalar C = coeffC_[k];
-        const scalar wM = dt/(1 + dt*Ac);
+        const scalar wM = faceWM_[k];
 
         // Slots c = 0 .. 3 are the cells k-2 .. k+1
         FixedList<vector2D, 4> mS(Zero), qS(Zero);
@@ -368,8 +394,8 @@ void Foam::mppic1D::gridSystem::assembleFiltered
             const scalar sV = shares ? shareV_[k][o + 1] : 0;
             const scalar sB = shares ? shareB_[k][o + 1] : 0;
             if (!((shares ? sV : w[o + 1]) > 0)) continue;
-            const scalar dtau = (t0[f] - t0[f - 1])/h[f];
-            const scalar GHi = G[f]/h[f], GLo = G[f - 1]/h[f];
+            const scalar dtau = faceDTau_[f];
+            const scalar GHi = faceGHi_[f], GLo = faceGLo_[f];
             const label cHi = f - k + 2, cLo = cHi - 1;
 
             // [36]: the drag-coupled part of the parcels' stress force
@@ -545,14 +571,18 @@ void Foam::mppic1D::gridSystem::backSubstitute
     }
 
     // The non-drag acceleration of [35] in a segment, from the gradients
-    // across face f, the stress's over the volume fraction thf
-    auto acceleration = [&](const label f, const scalar thf)
+    // across face f, the stress's over the volume fraction thf. Every
+    // divisor is positive (1 where the stress is not divided by thf), so
+    // that a loop of it can be vectorised
+    const scalar* __restrict__ pT = pTilde_.cdata();
+    const scalar* __restrict__ tT = tauTilde_.cdata();
+    const scalar* __restrict__ rh = rh_.cdata();
+    auto acceleration = [=](const label f, const scalar thf)
     {
-        const scalar gradP = (pTilde_[f] - pTilde_[f - 1])*rh_[f];
+        const bool divided = stress && thf > 0;
+        const scalar gradP = (pT[f] - pT[f - 1])*rh[f];
         const scalar gradTau =
-            (stress && thf > 0)
-          ? (tauTilde_[f] - tauTilde_[f - 1])*rh_[f]/thf
-          : 0;
+            divided ? (tT[f] - tT[f - 1])*rh[f]/(divided ? thf : 1) : 0;
         return gx - (gradP + gradTau)/rhoS;
     };
 
@@ -569,29 +599,60 @@ void Foam::mppic1D::gridSystem::backSubstitute
         Mnew[0] = endM0_[0] + (endMX_[0] & X_[0]);
         Mnew[N] = endM0_[1] + (endMX_[1] & X_[N - 1]);
     }
-    for (label k = 1; k < N; ++k)
+    if (filtered_)
     {
-        const label l = k - 1;
-        if (filtered_)
+        for (label k = 1; k < N; ++k)
         {
-            Mnew[k] = m0W_[k];
-            Q_[k] = q0W_[k];
+            scalar Mk = m0W_[k], Qk = q0W_[k];
             for (label c = 0; c < 4; ++c)
             {
                 const label cell = k + c - 2;
                 if (cell < 0 || cell >= N) continue;
-                Mnew[k] += mW_[k][c] & X_[cell];
-                Q_[k] += qW_[k][c] & X_[cell];
+                Mk += mW_[k][c] & X_[cell];
+                Qk += qW_[k][c] & X_[cell];
+            }
+            Mnew[k] = Mk;
+            Q_[k] = Qk;
+        }
+    }
+    else
+    {
+        for (label k = 1; k < N; ++k)
+        {
+            const label l = k - 1;
+            Mnew[k] = m0_[k] + (mL_[k] & X_[l]) + (mR_[k] & X_[k]);
+            Q_[k] = q0_[k] + (qL_[k] & X_[l]) + (qR_[k] & X_[k]);
+        }
+    }
+
+    // u~_G and the acceleration face by face, in loops of their own that
+    // the compiler vectorises (a^n > 0 with a gas)
+    {
+        const scalar* __restrict__ Mn = Mnew.cdata();
+        const scalar* __restrict__ aC = a.cdata();
+        scalar* __restrict__ uG = uGas.data();
+        if (gasActive)
+        {
+            for (label k = 1; k < N; ++k)
+            {
+                uG[k] = Mn[k]/(0.5*(aC[k - 1] + aC[k]));
             }
         }
         else
         {
-            Mnew[k] = m0_[k] + (mL_[k] & X_[l]) + (mR_[k] & X_[k]);
-            Q_[k] = q0_[k] + (qL_[k] & X_[l]) + (qR_[k] & X_[k]);
+            for (label k = 1; k < N; ++k)
+            {
+                uG[k] = 0;
+            }
         }
 
-        uGas[k] = gasActive ? Mnew[k]/(0.5*(a[l] + a[k])) : 0;
-        acc[k] = acceleration(k, filtered_ ? 0 : thetaF_[k]);
+        const scalar* __restrict__ thF = thetaF_.cdata();
+        scalar* __restrict__ ac = acc.data();
+        const bool filtered = filtered_;
+        for (label k = 1; k < N; ++k)
+        {
+            ac[k] = acceleration(k, filtered ? 0 : thF[k]);
+        }
     }
 
     // End half cells: u~_G = M_e^{n+1}/a_c^n (0 at a wall), gradients of
@@ -621,7 +682,8 @@ void Foam::mppic1D::gridSystem::backSubstitute
     // k-1, k, k+1 over theta*
     if (filtered_)
     {
-        scalarField aS(N + 1, Zero);
+        scalarField& aS = stressAcc_;
+        aS = 0;
         for (label j = 1; j < N; ++j)
         {
             aS[j] =
