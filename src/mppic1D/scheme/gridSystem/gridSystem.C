@@ -94,6 +94,43 @@ Foam::mppic1D::gridSystem::gridSystem
 }
 
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using Foam::label;
+using Foam::scalar;
+
+// Per interior face f of the filtered coupling: (tau0_f - tau0_{f-1})/h_f,
+// G_f/h_f, G_{f-1}/h_f and dt/(1 + dt A_f), every divisor positive (a loop
+// the compiler vectorises; in the member function it did not)
+void faceStress
+(
+    const label N,
+    const scalar dt,
+    const scalar* __restrict__ h,
+    const scalar* __restrict__ G,
+    const scalar* __restrict__ t0,
+    const scalar* __restrict__ A,
+    scalar* __restrict__ dTau,
+    scalar* __restrict__ GHi,
+    scalar* __restrict__ GLo,
+    scalar* __restrict__ wM
+)
+{
+    for (label f = 1; f < N; ++f)
+    {
+        dTau[f] = (t0[f] - t0[f - 1])/h[f];
+        GHi[f] = G[f]/h[f];
+        GLo[f] = G[f - 1]/h[f];
+        wM[f] = dt/(1 + dt*A[f]);
+    }
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::mppic1D::gridSystem::assemble
@@ -347,28 +384,14 @@ void Foam::mppic1D::gridSystem::assembleFiltered
     const scalar rdtS = dt/cloud.rhoS();
     const scalarField& inv = invThetaStar_;
 
-    // Per interior face f: (tau0_f - tau0_{f-1})/h_f, G_f/h_f, G_{f-1}/h_f
-    // (each face is felt by up to three segments) and, per face k,
-    // dt/(1 + dt A_k); every divisor positive (a loop the compiler
-    // vectorises). The end faces carry no weight (folded onto faces 1 and
-    // N-1)
-    {
-        const scalar* __restrict__ hF = h.cdata();
-        const scalar* __restrict__ G = G_.cdata();
-        const scalar* __restrict__ t0 = tau0_.cdata();
-        const scalar* __restrict__ A = coeffA_.cdata();
-        scalar* __restrict__ dTau = faceDTau_.data();
-        scalar* __restrict__ GHi = faceGHi_.data();
-        scalar* __restrict__ GLo = faceGLo_.data();
-        scalar* __restrict__ wM = faceWM_.data();
-        for (label f = 1; f < N; ++f)
-        {
-            dTau[f] = (t0[f] - t0[f - 1])/hF[f];
-            GHi[f] = G[f]/hF[f];
-            GLo[f] = G[f - 1]/hF[f];
-            wM[f] = dt/(1 + dt*A[f]);
-        }
-    }
+    // The stress of each interior face as the (up to three) segments that
+    // feel it take it, formed once (the end faces carry no weight: folded
+    // onto faces 1 and N-1)
+    faceStress
+    (
+        N, dt, h.cdata(), G_.cdata(), tau0_.cdata(), coeffA_.cdata(),
+        faceDTau_.data(), faceGHi_.data(), faceGLo_.data(), faceWM_.data()
+    );
 
     for (label k = 1; k < N; ++k)
     {
