@@ -47,9 +47,11 @@ Foam::mppic1D::gridSystem::gridSystem
     ),
     packingSteps_(0),
     dtOfDtDx_(0),
-    residual_(0),
     filtered_(false),
-    perParcel_(false)
+    perParcel_(false),
+    diluteSlope_(0),
+    diluteSlopeFormed_(false),
+    residual_(0)
 {
     const label N = column.nCells();
     for (scalarField* f : {&tau_, &G_, &p0_, &tau0_, &convection_, &dtDx_,
@@ -800,8 +802,15 @@ void Foam::mppic1D::gridSystem::solve
     // slope of the dilute limit
     if (interpolation.filters(stress))
     {
-        scalarField tau0(1), G0(1);
-        stressModel.correct(scalarField(1, Zero), tau0, G0);
+        // (the model's slope at theta = 0, the same every step: formed
+        // at the first)
+        if (!diluteSlopeFormed_)
+        {
+            scalarField tau0(1), G0(1);
+            stressModel.correct(scalarField(1, Zero), tau0, G0);
+            diluteSlope_ = G0[0];
+            diluteSlopeFormed_ = true;
+        }
         perParcel_ = interpolation.perParcel(stress);
         if (perParcel_)
         {
@@ -814,7 +823,7 @@ void Foam::mppic1D::gridSystem::solve
         interpolation.inverseThetaStar
         (
             column_, sums.volume, shareV_, sums.thetaTilde, gas.rhoGPadded(),
-            G0[0], cloud.rhoS(), cloud.gx(), invThetaStar_
+            diluteSlope_, cloud.rhoS(), cloud.gx(), invThetaStar_
         );
     }
 

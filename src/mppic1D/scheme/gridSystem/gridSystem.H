@@ -183,6 +183,11 @@ class gridSystem
             //- Its system
             blockPentadiagonal2 wideSystem_;
 
+            //- The stress slope of the dilute limit, dtau/dtheta at
+            //  theta = 0 (1/theta*), once formed
+            scalar diluteSlope_;
+            bool diluteSlopeFormed_;
+
         //- Relative residual of the solve
         scalar residual_;
 
