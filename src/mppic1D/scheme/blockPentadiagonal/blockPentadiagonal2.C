@@ -16,7 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 #include "blockPentadiagonal2.H"
 #include "blockRelativeResidual.H"
-#include "blockInverse2.H"
+#include "block2.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -51,12 +51,14 @@ void Foam::mppic1D::blockPentadiagonal2::solve(Field<vector2D>& x)
 
     // Elimination row by row, without pivoting: row i, final once the
     // rows above it have removed its blocks left of the diagonal, is
-    // scaled by its diagonal's inverse (blockInverse2: one division) to
-    // U1_i, U2_i, y_i, and removes its column from rows i + 1, i + 2. Of
-    // the band, the elimination changes the diagonal and the first blocks
-    // either side of it in the two rows below the one being scaled: those
-    // rows' blocks are kept in registers (D1, E1, s1 of row i + 1; L2, D2,
-    // s2 of row i + 2), the band read once
+    // scaled by its diagonal's inverse (one division) to U1_i, U2_i, y_i,
+    // and removes its column from rows i + 1, i + 2. Of the band, the
+    // elimination changes the diagonal and the first blocks either side of
+    // it in the two rows below the one being scaled: those rows' blocks
+    // are kept in registers (D1, s1 of row i + 1, E0 once row i has
+    // removed its column; L1, D1, s1 of row i + 2 after), the band read
+    // once. The blocks in pairs of doubles (block2)
+    using namespace block2;
     const tensor2D* __restrict__ Am2 = band_[0].cdata();
     const tensor2D* __restrict__ Am1 = band_[1].cdata();
     const tensor2D* __restrict__ A0 = band_[2].cdata();
@@ -68,68 +70,70 @@ void Foam::mppic1D::blockPentadiagonal2::solve(Field<vector2D>& x)
     vector2D* __restrict__ y = y_.data();
 
     // Row i: D0 (diagonal), E0 (first block right of it), s0 (source);
-    // row i + 1: L1 (block in column i), D1, s1 (E1 is Ap1 until row i
-    // removes its column)
-    tensor2D D0 = A0[0], E0 = n > 1 ? Ap1[0] : tensor2D(Zero);
-    vector2D s0 = R[0];
-    tensor2D L1(Zero), D1(Zero);
-    vector2D s1(Zero);
+    // row i + 1: L1 (block in column i), D1, s1
+    const rows zero{splat(0), splat(0)};
+    rows D0 = load(A0[0]), E0 = n > 1 ? load(Ap1[0]) : zero;
+    lanes s0 = load(R[0]);
+    rows L1 = zero, D1 = zero;
+    lanes s1 = splat(0);
     if (n > 1)
     {
-        L1 = Am1[1];
-        D1 = A0[1];
-        s1 = R[1];
+        L1 = load(Am1[1]);
+        D1 = load(A0[1]);
+        s1 = load(R[1]);
     }
 
     // Rows with two rows below them
     label i = 0;
     for (; i < n - 2; ++i)
     {
-        const blockInverse2 Dinv(D0);
-        const tensor2D u1 = Dinv & E0;
-        const tensor2D u2 = Dinv & Ap2[i];
-        const vector2D yi = Dinv & s0;
-        U1[i] = u1;
-        U2[i] = u2;
-        y[i] = yi;
+        const inverse Dinv(D0);
+        const rows u1 = Dinv & E0;
+        const rows u2 = Dinv & load(Ap2[i]);
+        const lanes yi = Dinv & s0;
+        store(u1, U1[i]);
+        store(u2, U2[i]);
+        store(yi, y[i]);
 
         // Row i + 1 loses L1, row i + 2 its block in column i
-        const tensor2D& L2 = Am2[i + 2];
-        D0 = D1 - (L1 & u1);
-        E0 = Ap1[i + 1] - (L1 & u2);
-        s0 = s1 - (L1 & yi);
-        L1 = Am1[i + 2] - (L2 & u1);
-        D1 = A0[i + 2] - (L2 & u2);
-        s1 = R[i + 2] - (L2 & yi);
+        const rows L2 = load(Am2[i + 2]);
+        D0 = D1 - dot(L1, u1);
+        E0 = load(Ap1[i + 1]) - dot(L1, u2);
+        s0 = s1 - dot(L1, yi);
+        L1 = load(Am1[i + 2]) - dot(L2, u1);
+        D1 = load(A0[i + 2]) - dot(L2, u2);
+        s1 = load(R[i + 2]) - dot(L2, yi);
     }
 
     // The last two rows: U2 of neither, U1 of the first
     if (i == n - 2)
     {
-        const blockInverse2 Dinv(D0);
-        const tensor2D u1 = Dinv & E0;
-        const vector2D yi = Dinv & s0;
-        U1[i] = u1;
-        y[i] = yi;
-        D0 = D1 - (L1 & u1);
-        s0 = s1 - (L1 & yi);
+        const inverse Dinv(D0);
+        const rows u1 = Dinv & E0;
+        const lanes yi = Dinv & s0;
+        store(u1, U1[i]);
+        store(yi, y[i]);
+        D0 = D1 - dot(L1, u1);
+        s0 = s1 - dot(L1, yi);
         ++i;
     }
-    y[i] = blockInverse2(D0) & s0;
+    lanes x1 = inverse(D0) & s0;
+    store(x1, y[i]);
 
     // Back substitution
-    vector2D x1 = y[n - 1], x2(Zero);
-    x[n - 1] = x1;
+    lanes x2 = splat(0);
+    store(x1, x[n - 1]);
     if (n > 1)
     {
         x2 = x1;
-        x1 = y[n - 2] - (U1[n - 2] & x2);
-        x[n - 2] = x1;
+        x1 = load(y[n - 2]) - dot(load(U1[n - 2]), x2);
+        store(x1, x[n - 2]);
     }
     for (label j = n - 3; j >= 0; --j)
     {
-        const vector2D xj = y[j] - (U1[j] & x1) - (U2[j] & x2);
-        x[j] = xj;
+        const lanes xj =
+            load(y[j]) - dot(load(U1[j]), x1) - dot(load(U2[j]), x2);
+        store(xj, x[j]);
         x2 = x1;
         x1 = xj;
     }

@@ -17,7 +17,7 @@ License
 
 #include "blockTridiagonal2.H"
 #include "blockRelativeResidual.H"
-#include "blockInverse2.H"
+#include "block2.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -48,36 +48,37 @@ void Foam::mppic1D::blockTridiagonal2::solve(Field<vector2D>& x)
 
     // Forward elimination: with P_i = D_i - L_i work_{i-1},
     // work_i = P_i^-1 U_i and y_i = P_i^-1 (R_i - L_i y_{i-1}) (one
-    // division a row, blockInverse2); the last row's work and y stay in
-    // registers for the next
-    tensor2D w;
-    vector2D y;
+    // division a row); the last row's work and y stay in registers for
+    // the next. The blocks in pairs of doubles (block2)
+    using namespace block2;
+    rows w;
+    lanes y;
     {
-        const blockInverse2 Pinv(diag_[0]);
-        w = Pinv & upper_[0];
-        y = Pinv & source_[0];
+        const inverse Pinv(load(diag_[0]));
+        w = Pinv & load(upper_[0]);
+        y = Pinv & load(source_[0]);
     }
-    work_[0] = w;
-    y_[0] = y;
+    store(w, work_[0]);
+    store(y, y_[0]);
 
     for (label i = 1; i < n; ++i)
     {
-        const tensor2D& Li = lower_[i];
-        const blockInverse2 Pinv(diag_[i] - (Li & w));
-        const vector2D r(source_[i] - (Li & y));
-        w = Pinv & upper_[i];
+        const rows Li = load(lower_[i]);
+        const inverse Pinv(load(diag_[i]) - dot(Li, w));
+        const lanes r = load(source_[i]) - dot(Li, y);
+        w = Pinv & load(upper_[i]);
         y = Pinv & r;
-        work_[i] = w;
-        y_[i] = y;
+        store(w, work_[i]);
+        store(y, y_[i]);
     }
 
     // Back substitution
-    vector2D xi = y;
-    x[n - 1] = xi;
+    lanes xi = y;
+    store(xi, x[n - 1]);
     for (label i = n - 2; i >= 0; --i)
     {
-        xi = y_[i] - (work_[i] & xi);
-        x[i] = xi;
+        xi = load(y_[i]) - dot(load(work_[i]), xi);
+        store(xi, x[i]);
     }
 }
 
