@@ -155,13 +155,15 @@ Foam::scalar Foam::mppic1D::blockPentadiagonal2::relativeResidual
     const vector2D* __restrict__ X = x.cdata();
     auto rowResidual = [&](const label i)
     {
-        // (the rows away from the ends without the tests of the column)
-        vector2D Ax = Zero;
+        // (the rows away from the ends without the tests of the column;
+        // the blocks in pairs of doubles, block2)
+        using namespace block2;
+        lanes Ax = splat(0);
         if (i >= bw && i < n - bw)
         {
             for (label o = -bw; o <= bw; ++o)
             {
-                Ax += A[o + bw][i] & X[i + o];
+                Ax = Ax + dot(load(A[o + bw][i]), load(X[i + o]));
             }
         }
         else
@@ -170,11 +172,13 @@ Foam::scalar Foam::mppic1D::blockPentadiagonal2::relativeResidual
             {
                 if (i + o >= 0 && i + o < n)
                 {
-                    Ax += A[o + bw][i] & X[i + o];
+                    Ax = Ax + dot(load(A[o + bw][i]), load(X[i + o]));
                 }
             }
         }
-        return source_[i] - Ax;
+        vector2D r;
+        store(load(source_[i]) - Ax, r);
+        return r;
     };
     return blockRelativeResidual(source_, rowResidual);
 }

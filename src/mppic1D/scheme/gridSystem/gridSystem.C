@@ -453,35 +453,42 @@ void Foam::mppic1D::gridSystem::assembleFiltered
         qW_[k][2] += qR_[k];
     }
 
-    // Rows [14], [39]: face k is the upper face of cell k-1 and the lower
-    // face of cell k
-    for (label o = -2; o <= 2; ++o)
-    {
-        wideSystem_.band(o) = Zero;
-    }
-    wideSystem_.band(0) = tensor2D::I;
-    Field<vector2D>& R = wideSystem_.source();
+    // Rows [14], [39], row by row: face i is the lower face of cell i
+    // (its constant flux enters the source with +, its derivatives the
+    // band with -), face i + 1 the upper (the opposite signs), in that
+    // order. Block o of the row (cell i + o) takes slot o + 2 of face i
+    // and slot o + 1 of face i + 1, formed in registers and stored once
     const scalarField& a = gas.alphaRho();
-    forAll(R, i)
+    Field<vector2D>& R = wideSystem_.source();
+    for (label i = 0; i < N; ++i)
     {
-        R[i] = vector2D(a[i], sums.thetaTilde[i]);
-    }
-    for (label k = 1; k < N; ++k)
-    {
-        const label l = k - 1;
-        const vector2D f0(m0W_[k], q0W_[k]);
-        const scalar cl = dtDx_[l], ck = dtDx_[k];
-        R[l] -= cl*f0;
-        R[k] += ck*f0;
-        for (label c = 0; c < 4; ++c)
+        const scalar c = dtDx_[i];
+        const bool lower = i >= 1, upper = i + 1 < N;
+
+        vector2D Ri(a[i], sums.thetaTilde[i]);
+        if (lower) Ri += c*vector2D(m0W_[i], q0W_[i]);
+        if (upper) Ri -= c*vector2D(m0W_[i + 1], q0W_[i + 1]);
+        R[i] = Ri;
+
+        for (label o = -2; o <= 2; ++o)
         {
-            const label cell = k + c - 2;
-            if (cell < 0 || cell >= N) continue;
-            const vector2D& m = mW_[k][c];
-            const vector2D& q = qW_[k][c];
-            const tensor2D J(m.x(), m.y(), q.x(), q.y());
-            wideSystem_.band(cell - l)[l] += cl*J;
-            wideSystem_.band(cell - k)[k] -= ck*J;
+            tensor2D B = o == 0 ? tensor2D::I : tensor2D(Zero);
+            if (i + o >= 0 && i + o < N)
+            {
+                if (lower && o <= 1)
+                {
+                    const vector2D& m = mW_[i][o + 2];
+                    const vector2D& q = qW_[i][o + 2];
+                    B -= c*tensor2D(m.x(), m.y(), q.x(), q.y());
+                }
+                if (upper && o >= -1)
+                {
+                    const vector2D& m = mW_[i + 1][o + 1];
+                    const vector2D& q = qW_[i + 1][o + 1];
+                    B += c*tensor2D(m.x(), m.y(), q.x(), q.y());
+                }
+            }
+            wideSystem_.band(o)[i] = B;
         }
     }
 }
