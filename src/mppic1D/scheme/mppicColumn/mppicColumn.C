@@ -187,14 +187,43 @@ Foam::Pair<Foam::scalar> Foam::mppic1D::mppicColumn::checkFinite() const
     bool ok = std::isfinite(residual);
     const bool gas = gas_.active();
     scalar thetaMin = pTraits<scalar>::max, thetaMax = pTraits<scalar>::min;
-    forAll(a, i)
     {
-        const scalar t = theta[i];
-        ok &=
-            std::isfinite(a[i]) && std::isfinite(t) && t < 1
-         && (!gas || a[i] > 0);
-        thetaMin = min(t, thetaMin);
-        thetaMax = max(t, thetaMax);
+        // Two cells at a time into two running ranges, without branches
+        // (the tests' && made a branch of each). theta >= +0 in every
+        // cell, so the range is the same value in whatever order the cells
+        // are taken (a NaN fails the test, whatever its range)
+        const label n = a.size();
+        const scalar* __restrict__ aP = a.cdata();
+        const scalar* __restrict__ thetaP = theta.cdata();
+        auto cellOk = [gas](const scalar ai, const scalar t)
+        {
+            return
+                std::isfinite(ai) & std::isfinite(t) & (t < 1)
+              & (!gas | (ai > 0));
+        };
+        scalar lo[2] = {thetaMin, thetaMin}, hi[2] = {thetaMax, thetaMax};
+        bool cellsOk = true;
+        label i = 0;
+        for (; i + 2 <= n; i += 2)
+        {
+            for (label j = 0; j < 2; ++j)
+            {
+                const scalar t = thetaP[i + j];
+                cellsOk &= cellOk(aP[i + j], t);
+                lo[j] = min(t, lo[j]);
+                hi[j] = max(t, hi[j]);
+            }
+        }
+        for (; i < n; ++i)
+        {
+            const scalar t = thetaP[i];
+            cellsOk &= cellOk(aP[i], t);
+            lo[0] = min(t, lo[0]);
+            hi[0] = max(t, hi[0]);
+        }
+        ok &= cellsOk;
+        thetaMin = min(lo[1], lo[0]);
+        thetaMax = max(hi[1], hi[0]);
     }
     // Past close packing by more than the tolerance: the step has pushed
     // parcels further than the linearised stress can hold them back
