@@ -395,63 +395,74 @@ void Foam::mppic1D::gridSystem::assembleFiltered
         faceDTau_.data(), faceGHi_.data(), faceGLo_.data(), faceWM_.data()
     );
 
-    for (label k = 1; k < N; ++k)
+    // One loop per coupling and use of the gas (constants in the loop)
+    auto segments = [&](auto sharesTag, auto gasTag)
     {
-        // filtered: the segment's weights w_o on theta_f and C;
-        // conservative: the shares of its volume and drag-weighted volume
-        // that feel each face (stressInterpolation::faceShares)
-        const bool shares = perParcel_;
-        scalar w[3] = {0, 0, 0};
-        if (!shares)
+        constexpr bool shares = decltype(sharesTag)::value;
+        constexpr bool gasActive = decltype(gasTag)::value;
+        for (label k = 1; k < N; ++k)
         {
-            interpolation.segmentWeights(k, N, w);
+            // filtered: the segment's weights w_o on theta_f and C;
+            // conservative: the shares of its volume and drag-weighted volume
+            // that feel each face (stressInterpolation::faceShares)
+            scalar w[3] = {0, 0, 0};
+            if (!shares)
+            {
+                interpolation.segmentWeights(k, N, w);
+            }
+            const scalar Ac = coeffA_[k];
+            const scalar C = coeffC_[k];
+            const scalar wM = faceWM_[k];
+
+            // Slots c = 0 .. 3 are the cells k-2 .. k+1
+            FixedList<vector2D, 4> mS(Zero), qS(Zero);
+            scalar m0S = 0, q0S = 0;
+            for (label o = -1; o <= 1; ++o)
+            {
+                const label f = k + o;
+                const scalar sV = shares ? shareV_[k][o + 1] : 0;
+                const scalar sB = shares ? shareB_[k][o + 1] : 0;
+                if (!((shares ? sV : w[o + 1]) > 0)) continue;
+                const scalar dtau = faceDTau_[f];
+                const scalar GHi = faceGHi_[f], GLo = faceGLo_[f];
+                const label cHi = f - k + 2, cLo = cHi - 1;
+
+                // [36]: the drag-coupled part of the parcels' stress force
+                const scalar mc =
+                    !gasActive ? 0
+                  : shares ? wM*(sV - sB)*rAh_[k]*inv[f]
+                  : wM*w[o + 1]*(thetaF_[k] - C)*inv[f];
+                m0S -= mc*dtau;
+                mS[cHi].y() -= mc*GHi;
+                mS[cLo].y() += mc*GLo;
+
+                // [42]: the part of it the parcels keep
+                const scalar qc =
+                    shares ? rdtS*sB*rAh_[k]*inv[f] : rdtS*w[o + 1]*C*inv[f];
+                q0S -= qc*dtau;
+                qS[cHi].y() -= qc*GHi;
+                qS[cLo].y() += qc*GLo;
+            }
+
+            m0W_[k] = m0_[k] + m0S;
+            q0W_[k] = q0_[k] + rdtS*Ac*m0S + q0S;
+            for (label c = 0; c < 4; ++c)
+            {
+                mW_[k][c] = mS[c];
+                qW_[k][c] = rdtS*Ac*mS[c] + qS[c];
+            }
+            mW_[k][1] += mL_[k];
+            mW_[k][2] += mR_[k];
+            qW_[k][1] += qL_[k];
+            qW_[k][2] += qR_[k];
         }
-        const scalar Ac = coeffA_[k];
-        const scalar C = coeffC_[k];
-        const scalar wM = faceWM_[k];
-
-        // Slots c = 0 .. 3 are the cells k-2 .. k+1
-        FixedList<vector2D, 4> mS(Zero), qS(Zero);
-        scalar m0S = 0, q0S = 0;
-        for (label o = -1; o <= 1; ++o)
-        {
-            const label f = k + o;
-            const scalar sV = shares ? shareV_[k][o + 1] : 0;
-            const scalar sB = shares ? shareB_[k][o + 1] : 0;
-            if (!((shares ? sV : w[o + 1]) > 0)) continue;
-            const scalar dtau = faceDTau_[f];
-            const scalar GHi = faceGHi_[f], GLo = faceGLo_[f];
-            const label cHi = f - k + 2, cLo = cHi - 1;
-
-            // [36]: the drag-coupled part of the parcels' stress force
-            const scalar mc =
-                !gasActive ? 0
-              : shares ? wM*(sV - sB)*rAh_[k]*inv[f]
-              : wM*w[o + 1]*(thetaF_[k] - C)*inv[f];
-            m0S -= mc*dtau;
-            mS[cHi].y() -= mc*GHi;
-            mS[cLo].y() += mc*GLo;
-
-            // [42]: the part of it the parcels keep
-            const scalar qc =
-                shares ? rdtS*sB*rAh_[k]*inv[f] : rdtS*w[o + 1]*C*inv[f];
-            q0S -= qc*dtau;
-            qS[cHi].y() -= qc*GHi;
-            qS[cLo].y() += qc*GLo;
-        }
-
-        m0W_[k] = m0_[k] + m0S;
-        q0W_[k] = q0_[k] + rdtS*Ac*m0S + q0S;
-        for (label c = 0; c < 4; ++c)
-        {
-            mW_[k][c] = mS[c];
-            qW_[k][c] = rdtS*Ac*mS[c] + qS[c];
-        }
-        mW_[k][1] += mL_[k];
-        mW_[k][2] += mR_[k];
-        qW_[k][1] += qL_[k];
-        qW_[k][2] += qR_[k];
-    }
+    };
+    typedef std::true_type yes;
+    typedef std::false_type no;
+    if (perParcel_ && gasActive) segments(yes(), yes());
+    else if (perParcel_) segments(yes(), no());
+    else if (gasActive) segments(no(), yes());
+    else segments(no(), no());
 
     // Rows [14], [39], row by row: face i is the lower face of cell i
     // (its constant flux enters the source with +, its derivatives the
