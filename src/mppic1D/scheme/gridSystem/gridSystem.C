@@ -25,6 +25,7 @@ Description
 
 #include "gridSystem.H"
 #include "checkedRead.H"
+#include "block2.H"
 #include <type_traits>
 #include <limits>
 
@@ -644,18 +645,25 @@ void Foam::mppic1D::gridSystem::backSubstitute
     }
     if (filtered_)
     {
+        // (M and Q as the two rows of a block, block2)
+        using namespace block2;
         for (label k = 1; k < N; ++k)
         {
-            scalar Mk = m0W_[k], Qk = q0W_[k];
+            lanes MQ{m0W_[k], q0W_[k]};
             for (label c = 0; c < 4; ++c)
             {
                 const label cell = k + c - 2;
                 if (cell < 0 || cell >= N) continue;
-                Mk += mW_[k][c] & X_[cell];
-                Qk += qW_[k][c] & X_[cell];
+                MQ =
+                    MQ
+                  + dot
+                    (
+                        rows{load(mW_[k][c]), load(qW_[k][c])},
+                        load(X_[cell])
+                    );
             }
-            Mnew[k] = Mk;
-            Q_[k] = Qk;
+            Mnew[k] = MQ[0];
+            Q_[k] = MQ[1];
         }
     }
     else
