@@ -106,20 +106,17 @@ using Foam::label;
 using Foam::scalar;
 
 // Per interior face f of the filtered coupling: (tau0_f - tau0_{f-1})/h_f,
-// G_f/h_f, G_{f-1}/h_f and dt/(1 + dt A_f), every divisor positive (a loop
-// the compiler vectorises; in the member function it did not)
+// G_f/h_f and G_{f-1}/h_f, every divisor positive (a loop the compiler
+// vectorises; in the member function it did not)
 void faceStress
 (
     const label N,
-    const scalar dt,
     const scalar* __restrict__ h,
     const scalar* __restrict__ G,
     const scalar* __restrict__ t0,
-    const scalar* __restrict__ A,
     scalar* __restrict__ dTau,
     scalar* __restrict__ GHi,
-    scalar* __restrict__ GLo,
-    scalar* __restrict__ wM
+    scalar* __restrict__ GLo
 )
 {
     for (label f = 1; f < N; ++f)
@@ -127,7 +124,6 @@ void faceStress
         dTau[f] = (t0[f] - t0[f - 1])/h[f];
         GHi[f] = G[f]/h[f];
         GLo[f] = G[f - 1]/h[f];
-        wM[f] = dt/(1 + dt*A[f]);
     }
 }
 
@@ -201,6 +197,7 @@ void Foam::mppic1D::gridSystem::assemble
     vector2D* __restrict__ mRk = mR_.data();
     vector2D* __restrict__ qLk = qL_.data();
     vector2D* __restrict__ qRk = qR_.data();
+    scalar* __restrict__ wMk = faceWM_.data();
 
     // One loop per use of the gas and the drag (constants in the loop);
     // the coefficient arrays are members of their own, apart from the
@@ -246,6 +243,7 @@ void Foam::mppic1D::gridSystem::assemble
             const scalar GR = G[k];
             // (m0, mL, mR are zero without a gas)
             const scalar wM = dt/(1 + dt*Ac);
+            wMk[k] = wM;
             const scalar m0Gas =
                 wM
                *(
@@ -392,8 +390,8 @@ void Foam::mppic1D::gridSystem::assembleFiltered
     // onto faces 1 and N-1)
     faceStress
     (
-        N, dt, h.cdata(), G_.cdata(), tau0_.cdata(), coeffA_.cdata(),
-        faceDTau_.data(), faceGHi_.data(), faceGLo_.data(), faceWM_.data()
+        N, h.cdata(), G_.cdata(), tau0_.cdata(),
+        faceDTau_.data(), faceGHi_.data(), faceGLo_.data()
     );
 
     // One loop per coupling and use of the gas (constants in the loop)

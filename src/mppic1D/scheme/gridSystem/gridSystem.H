@@ -171,9 +171,9 @@ class gridSystem
             scalarField m0W_, q0W_;
             List<FixedList<vector2D, 4>> mW_, qW_;
 
-            //- Per face, (tau0_f - tau0_{f-1})/h_f, G_f/h_f, G_{f-1}/h_f
-            //  and dt/(1 + dt A_f): the stress of a face as its three
-            //  segments take it, formed once
+            //- Per face, (tau0_f - tau0_{f-1})/h_f, G_f/h_f, G_{f-1}/h_f:
+            //  the stress of a face as its three segments take it, formed
+            //  once; and dt/(1 + dt A_f) of [36] (assemble's)
             scalarField faceDTau_, faceGHi_, faceGLo_, faceWM_;
 
             //- The stress acceleration of each face over theta* (for
