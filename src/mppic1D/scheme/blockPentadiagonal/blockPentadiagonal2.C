@@ -51,7 +51,7 @@ void Foam::mppic1D::blockPentadiagonal2::solve(Field<vector2D>& x)
 
     // Elimination row by row, without pivoting: row i, final once the
     // rows above it have removed its blocks left of the diagonal, is
-    // scaled by its diagonal's inverse (one division) to U1_i, U2_i, y_i,
+    // scaled by its diagonal's inverse (inv) to U1_i, U2_i, y_i,
     // and removes its column from rows i + 1, i + 2. Of the band, the
     // elimination changes the diagonal and the first blocks either side of
     // it in the two rows below the one being scaled: those rows' blocks
@@ -87,10 +87,10 @@ void Foam::mppic1D::blockPentadiagonal2::solve(Field<vector2D>& x)
     label i = 0;
     for (; i < n - 2; ++i)
     {
-        const inverse Dinv(D0);
-        const rows u1 = Dinv & E0;
-        const rows u2 = Dinv & load(Ap2[i]);
-        const lanes yi = Dinv & s0;
+        const rows Dinv = inv(D0);
+        const rows u1 = dot(Dinv, E0);
+        const rows u2 = dot(Dinv, load(Ap2[i]));
+        const lanes yi = dot(Dinv, s0);
         store(u1, U1[i]);
         store(u2, U2[i]);
         store(yi, y[i]);
@@ -108,16 +108,16 @@ void Foam::mppic1D::blockPentadiagonal2::solve(Field<vector2D>& x)
     // The last two rows: U2 of neither, U1 of the first
     if (i == n - 2)
     {
-        const inverse Dinv(D0);
-        const rows u1 = Dinv & E0;
-        const lanes yi = Dinv & s0;
+        const rows Dinv = inv(D0);
+        const rows u1 = dot(Dinv, E0);
+        const lanes yi = dot(Dinv, s0);
         store(u1, U1[i]);
         store(yi, y[i]);
         D0 = D1 - dot(L1, u1);
         s0 = s1 - dot(L1, yi);
         ++i;
     }
-    lanes x1 = inverse(D0) & s0;
+    lanes x1 = dot(inv(D0), s0);
     store(x1, y[i]);
 
     // Back substitution

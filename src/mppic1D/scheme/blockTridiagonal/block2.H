@@ -24,8 +24,10 @@ Description
     instructions: the eliminations are bound by their number (a block row
     of the pentadiagonal solve is about 150 of them as scalars).
 
-    inverse: the inverse of a pivot block P applied to blocks and vectors
-    as adj(P) B / det P, one division a pivot.
+    inv: the inverse of a block as OpenFOAM forms it (the cofactors over
+    the determinant). inverse: the inverse of a pivot block P applied to
+    blocks and vectors as adj(P) B / det P, one division a pivot (the
+    block Thomas solve's form).
 
 \*---------------------------------------------------------------------------*/
 
@@ -106,6 +108,14 @@ inline lanes dot(const rows& T, const lanes v)
 {
     const lanes a = T.r0*v, b = T.r1*v;
     return lanes{a[0], b[0]} + lanes{a[1], b[1]};
+}
+
+//- inv(P) as OpenFOAM's inv(tensor2D): the cofactors over det P (two
+//  divisions of pairs)
+inline rows inv(const rows& P)
+{
+    const lanes d = splat(P.r0[0]*P.r1[1] - P.r0[1]*P.r1[0]);
+    return rows{lanes{P.r1[1], -P.r0[1]}/d, lanes{-P.r1[0], P.r0[0]}/d};
 }
 
 
