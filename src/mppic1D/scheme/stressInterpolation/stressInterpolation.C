@@ -304,17 +304,6 @@ void Foam::mppic1D::stressInterpolation::addStressForce
         return;
     }
 
-    scalarField filt(N + 1, Zero);
-    for (label k = 1; k < N; ++k)
-    {
-        scalar w[3];
-        segmentWeights(k, N, w, response[k]);
-        for (label o = -1; o <= 1; ++o)
-        {
-            if (w[o + 1] > 0) filt[k] += w[o + 1]*aS[k + o];
-        }
-    }
-
     // conservative (section 5.2.2): a parcel at weight w of segment k feels
     // s_k (lo(w) a_{k-1} + (1 - lo - hi) a_k + hi(w) a_{k+1}) + (1 - s_k)
     // filt_k, piecewise linear in w with its kink at w = 1/2: acc_k holds
@@ -332,23 +321,34 @@ void Foam::mppic1D::stressInterpolation::addStressForce
     scalar lo0, hi0;
     parcelForcing::faceWeights(beta, 0.5, lo0, hi0);
     const scalar wide = 0.5*(1 - beta);
-    scalarField mid(N + 1, Zero);
+    scalar mid1 = 0, midN1 = 0;
     for (label k = 1; k < N; ++k)
     {
+        // The filtered force of segment k (weights of its response)
+        scalar w[3];
+        segmentWeights(k, N, w, response[k]);
+        scalar filt = 0;
+        for (label o = -1; o <= 1; ++o)
+        {
+            if (w[o + 1] > 0) filt += w[o + 1]*aS[k + o];
+        }
         const scalar aL = a(k - 1), aK = a(k), aH = a(k + 1);
         const scalar sk = diluteShare(max(theta[k - 1], theta[k]));
-        mid[k] = sk*(lo0*aL + (1 - lo0 - hi0)*aK + hi0*aH) + (1 - sk)*filt[k];
+        const scalar mid =
+            sk*(lo0*aL + (1 - lo0 - hi0)*aK + hi0*aH) + (1 - sk)*filt;
         // d/dw of the weights: below 1/2 lo' = -(beta + wide), hi' = wide;
         // above lo' = -wide, hi' = beta + wide (wide = (1 - beta)/2)
         accLo[k] = sk*((beta + wide)*(aL - aK) - wide*(aH - aK));
         accHi[k] = sk*((beta + wide)*(aH - aK) - wide*(aL - aK));
-        acc[k] += mid[k];
+        acc[k] += mid;
+        if (k == 1) mid1 = mid;
+        if (k == N - 1) midN1 = mid;
     }
     // The end half segments: their parcels deposit into the end cell
     // alone, wherever they are; they take segment 1's force at w = 0 and
     // segment N-1's at w = 1 (continuous at the end cells' centres)
-    acc[0] += mid[1] + 0.5*accLo[1];
-    acc[N] += mid[N - 1] + 0.5*accHi[N - 1];
+    acc[0] += mid1 + 0.5*accLo[1];
+    acc[N] += midN1 + 0.5*accHi[N - 1];
     forcing.interpolated = true;
 }
 
@@ -383,7 +383,9 @@ void Foam::mppic1D::stressInterpolation::inverseThetaStar
     const scalar g = filterResponse_;
     const scalar c = selfForceCap_;
 
-    scalarField deposit(N + 1, Zero);
+    scalarField& deposit = deposit_;
+    deposit.setSize(N + 1);
+    deposit = 0;
     const bool shares = method_ == method::conservative;
     for (label k = 1; k < N; ++k)
     {

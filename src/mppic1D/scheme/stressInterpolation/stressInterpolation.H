@@ -133,6 +133,10 @@ private:
         scalar streamingResponse_;
         scalar streamingRange_[2];
 
+        //- Work space of inverseThetaStar: the deposit per face (kept,
+        //  so that a step allocates none)
+        mutable scalarField deposit_;
+
 
     // Private Member Functions
 
