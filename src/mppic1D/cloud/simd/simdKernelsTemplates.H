@@ -1370,46 +1370,86 @@ mppic1D_lane void twoThirdsPowers(scalar* __restrict__ a)
 }
 
 
+// The constants of laneLaw that laneFront takes, in registers of Wr
+// lanes: formed once a loop (broadcast in the loop, the compiler formed
+// them again each register)
+template<int Wr>
+struct laneConstants
+{
+    simd::lanesOf<Wr, 1> zero, one, Ds0, c, cRe, f10, f11, f12, f20, f21, f22;
+    simd::lanesOf<Wr, 1> g0, g1, kk0, km1, r0, r1, r2, wHi, wLo;
+
+    explicit laneConstants(const laneLaw& law)
+    {
+        auto b = [](const scalar y)
+        {
+            return simd::broadcastOf<Wr, 1>::value(y);
+        };
+        zero = b(0);
+        one = b(1);
+        Ds0 = b(law.Ds0);
+        c = b(law.c);
+        cRe = b(law.cRe);
+        f10 = b(law.f10);
+        f11 = b(law.f11);
+        f12 = b(law.f12);
+        f20 = b(law.f20);
+        f21 = b(law.f21);
+        f22 = b(law.f22);
+        g0 = b(law.g0);
+        g1 = b(law.g1);
+        kk0 = b(law.kk0);
+        km1 = b(law.km1);
+        r0 = b(law.r0);
+        r1 = b(law.r1);
+        r2 = b(law.r2);
+        wHi = b(law.wHi);
+        wLo = b(law.wLo);
+    }
+};
+
+
 // laneParcels of the register at j, as provisional forms them: the
-// operations of locateUniform, lawLoop (Few) and lawD, in their order
+// operations of locateUniform, lawLoop (Few) and lawD, in their order, from
+// the coordinates S of x~ that provisionalRange kept and the constants k
+// of c in registers
 template<int Wr, bool Span, bool PerRadius, bool Reynolds, bool InterpEps>
 mppic1D_lane laneParcels<Wr> laneFront
 (
     const laneLaw& c,
+    const laneConstants<Wr>& k,
     const label j,
-    const scalar* __restrict__ x,
+    const scalar* __restrict__ S,
     const scalar* __restrict__ v,
     const float* __restrict__ r
 )
 {
     typedef simd::lanesOf<Wr, 1> R;
     auto b = [](const scalar y) { return simd::broadcastOf<Wr, 1>::value(y); };
-    const R zero = b(0), one = b(1);
+    const R zero = k.zero, one = k.one;
     laneParcels<Wr> p;
 
-    // x~ [24], its segment (upper: kMin + 1) and weight [23]
-    const R xv = simd::memoryOf<Wr, 1>::load(x + j);
+    // The segment of x~ [24] (upper: kMin + 1) and its weight [23]
     const R vv = simd::memoryOf<Wr, 1>::load(v + j);
     p.vv = vv;
-    const R y = reflected(advanced(xv, vv, b(c.dt)), b(c.lo), b(c.hi));
-    const R s = uniformCoordinate(y, b(c.xc0), b(c.rdx));
-    const auto upper = aboveSegment(s, b(Span ? c.kk0 : GREAT));
+    const R s = simd::memoryOf<Wr, 1>::load(S + j);
+    const auto upper = aboveSegment(s, (Span ? k.kk0 : b(GREAT)));
     p.upper = upper;
-    R w = s - (Span ? select(upper, b(c.kk0), b(c.km1)) : b(c.km1));
+    R w = s - (Span ? select(upper, k.kk0, k.km1) : k.km1);
     if (c.loFixed)
     {
-        w = select(upper, w, b(c.wLo));
+        w = select(upper, w, k.wLo);
     }
     if (Span && c.hiFixed)
     {
-        w = select(upper, b(c.wHi), w);
+        w = select(upper, k.wHi, w);
     }
     p.w = w;
 
     // The factor of the upwind cell e = k + (v > 0) [33], or interpolated
     const auto up = vv > zero;
-    const R e1lo = select(upper, b(c.f11), b(c.f10));
-    const R e1hi = select(upper, b(c.f12), b(c.f11));
+    const R e1lo = select(upper, k.f11, k.f10);
+    const R e1hi = select(upper, k.f12, k.f11);
     if (InterpEps)
     {
         p.F1 = {dragLaw::interpolated(e1lo.a, e1hi.a, w.a)};
@@ -1427,19 +1467,19 @@ mppic1D_lane laneParcels<Wr> laneFront
     const R rv = PerRadius || Reynolds ? simd::loadFloats<Wr>(r + j) : one;
     if (PerRadius)
     {
-        p.Ds = b(c.c)/simd::roundedToFloat(rv*rv);
+        p.Ds = k.c/simd::roundedToFloat(rv*rv);
     }
     else
     {
-        p.Ds = b(c.Ds0);
+        p.Ds = k.Ds0;
     }
 
     // The Re term: F2 as F1, Re [31], [32] of the S-weighted rho_G of the
     // segment's cells and u_G of its face (lawD), Re^(2/3)
     if (Reynolds)
     {
-        const R e2lo = select(upper, b(c.f21), b(c.f20));
-        const R e2hi = select(upper, b(c.f22), b(c.f21));
+        const R e2lo = select(upper, k.f21, k.f20);
+        const R e2hi = select(upper, k.f22, k.f21);
         if (InterpEps)
         {
             p.F2 = {dragLaw::interpolated(e2lo.a, e2hi.a, w.a)};
@@ -1448,11 +1488,11 @@ mppic1D_lane laneParcels<Wr> laneFront
         {
             p.F2 = select(up, e2hi, e2lo);
         }
-        const R rLo = select(upper, b(c.r1), b(c.r0));
-        const R rHi = select(upper, b(c.r2), b(c.r1));
-        const R uG = select(upper, b(c.g1), b(c.g0));
+        const R rLo = select(upper, k.r1, k.r0);
+        const R rHi = select(upper, k.r2, k.r1);
+        const R uG = select(upper, k.g1, k.g0);
         const R rhoG = (one - w)*rLo + w*rHi;
-        p.Re = b(c.cRe)*rhoG*simd::magLanes(uG - vv)*rv;
+        p.Re = k.cRe*rhoG*simd::magLanes(uG - vv)*rv;
     }
     return p;
 }
@@ -1538,6 +1578,7 @@ mppic1D_lane void laneSumsLoop
 (
     const laneLaw& c,
     const label m,
+    const scalar* __restrict__ S,
     const scalar* __restrict__ x,
     const scalar* __restrict__ v,
     const float* __restrict__ r,
@@ -1550,27 +1591,62 @@ mppic1D_lane void laneSumsLoop
     constexpr int NT =
         Weights ? simdKernels::nWeightedTerms : simdKernels::nTerms;
     const label m8 = m - m % 8;
-    scalar Re23[Reynolds ? fusedParcelKernel::maxChunk : 1];
+
+    // With the Re term the loop of Re keeps the front's w, F1, F2, D_s
+    // and the segment (1: upper) of each parcel for the loop of the sums
+    constexpr label nRe = Reynolds ? fusedParcelKernel::maxChunk : 1;
+    const laneConstants<W> kW(c);
+    scalar Re23[nRe], wK[nRe], F1K[nRe], F2K[nRe], DsK[nRe], upK[nRe];
     auto front = [&](const label j) __attribute__((always_inline))
     {
-        laneParcels<W> p =
-            laneFront<W, Span, PerRadius, Reynolds, InterpEps>(c, j, x, v, r);
-        if (Reynolds)
+        if (!Reynolds)
         {
-            p.Re23 = simd::memoryOf<W, 1>::load(Re23 + j);
+            return
+                laneFront<W, Span, PerRadius, Reynolds, InterpEps>
+                (
+                    c, kW, j, S, v, r
+                );
+        }
+        typedef simd::memoryOf<W, 1> M;
+        laneParcels<W> p;
+        p.vv = M::load(v + j);
+        p.w = M::load(wK + j);
+        p.F1 = M::load(F1K + j);
+        p.F2 = M::load(F2K + j);
+        p.Ds =
+            PerRadius ? M::load(DsK + j) : simd::broadcastOf<W, 1>::value(c.Ds0);
+        p.Re23 = M::load(Re23 + j);
+        if (Span)
+        {
+            p.upper = M::load(upK + j) > simd::broadcastOf<W, 1>::value(0);
         }
         return p;
     };
     if (Reynolds)
     {
+        typedef simd::lanesOf<W, 1> R;
+        typedef simd::memoryOf<W, 1> M;
+        const R zero = simd::broadcastOf<W, 1>::value(0);
+        const R one = simd::broadcastOf<W, 1>::value(1);
         for (label j = 0; j < m8; j += W)
         {
             const laneParcels<W> p =
                 laneFront<W, Span, PerRadius, Reynolds, InterpEps>
                 (
-                    c, j, x, v, r
+                    c, kW, j, S, v, r
                 );
-            simd::memoryOf<W, 1>::store(Re23 + j, p.Re);
+            M::store(Re23 + j, p.Re);
+            M::store(wK + j, p.w);
+            M::store(F1K + j, p.F1);
+            M::store(F2K + j, p.F2);
+            if (PerRadius)
+            {
+                M::store(DsK + j, p.Ds);
+            }
+            if (Span)
+            {
+                M::store(upK + j, select(p.upper, one, zero));
+            }
         }
         constexpr int n = 64;
         label j = 0;
@@ -1642,20 +1718,24 @@ mppic1D_lane void laneSumsLoop
     }
     for (label j = m8; j < m; ++j)
     {
-        typedef simd::lanesOf<1, 1> S;
-        S a0[NT], a1[NT];
+        typedef simd::lanesOf<1, 1> S1;
+        const laneConstants<1> k1(c);
+        S1 a0[NT], a1[NT];
         for (int i = 0; i < NT; ++i)
         {
             a0[i].a = lanes[0][i][j - m8];
             a1[i].a = lanes[1][i][j - m8];
         }
         laneParcels<1> p =
-            laneFront<1, Span, PerRadius, Reynolds, InterpEps>(c, j, x, v, r);
+            laneFront<1, Span, PerRadius, Reynolds, InterpEps>
+            (
+                c, k1, j, S, v, r
+            );
         if (Reynolds)
         {
             p.Re23.a = dragLaw::twoThirdsPower(p.Re.a);
         }
-        S t[simdKernels::nWeightedTerms];
+        S1 t[simdKernels::nWeightedTerms];
         laneBack<1, Reynolds, OneVolume, Weights>(c, j, p, vol, D, t);
         addLaneTerms<1, Span, NT>(t, p.upper, a0, a1);
         for (int i = 0; i < NT; ++i)
@@ -1668,7 +1748,9 @@ mppic1D_lane void laneSumsLoop
 
 
 // The range kMin .. kMax of the segments of the x~ of m parcels, from the
-// range of their coordinates s (uniformSegment is monotonic in s)
+// range of their coordinates s (uniformSegment is monotonic in s); S
+// (Keep): the s of each
+template<bool Keep>
 mppic1D_lane void provisionalRange
 (
     const simdKernels::column& col,
@@ -1677,7 +1759,8 @@ mppic1D_lane void provisionalRange
     const scalar* __restrict__ v,
     const scalar dt,
     label& kMin,
-    label& kMax
+    label& kMax,
+    scalar* __restrict__ S
 )
 {
     typedef simd::lanesOf<W, 1> R;
@@ -1692,6 +1775,10 @@ mppic1D_lane void provisionalRange
         const R vv = simd::memoryOf<W, 1>::load(v + j);
         const R s =
             uniformCoordinate(reflected(advanced(xv, vv, dtL), lo, hi), xc0, rdx);
+        if (Keep)
+        {
+            simd::memoryOf<W, 1>::store(S + j, s);
+        }
         sMin = simd::minLanes(sMin, s);
         sMax = simd::maxLanes(sMax, s);
     }
@@ -1704,6 +1791,10 @@ mppic1D_lane void provisionalRange
                 reflected(advanced(x[j], v[j], dt), col.lo, col.hi), col.xc0,
                 col.rdx
             );
+        if (Keep)
+        {
+            S[j] = s;
+        }
         s0 = s < s0 ? s : s0;
         s1 = s > s1 ? s : s1;
     }
@@ -1718,6 +1809,7 @@ void laneDragSums
 (
     const simdKernels::column& col,
     const label m,
+    const scalar* __restrict__ S,
     const scalar* __restrict__ x,
     const scalar* __restrict__ v,
     const float* __restrict__ r,
@@ -1779,12 +1871,12 @@ void laneDragSums
         if (weights.sum)                                                     \
         {                                                                    \
             laneSumsLoop<Span, PerRadius, Re, Interp, OneVolume, true>       \
-            (c, m, x, v, r, vol, D, lanes);                                  \
+            (c, m, S, x, v, r, vol, D, lanes);                               \
         }                                                                    \
         else                                                                 \
         {                                                                    \
             laneSumsLoop<Span, PerRadius, Re, Interp, OneVolume, false>      \
-            (c, m, x, v, r, vol, D, lanes);                                  \
+            (c, m, S, x, v, r, vol, D, lanes);                               \
         }
     #define callLaneSums(Span, PerRadius, Re, Interp)                        \
         if (oneVolume)                                                       \
@@ -1850,13 +1942,14 @@ void dragSums
     // sorted parcels): the sums in registers
     if (in.drag)
     {
-        provisionalRange(col, m, x, v, in.dt, kMin, kMax);
+        scalar S[fusedParcelKernel::maxChunk];
+        provisionalRange<true>(col, m, x, v, in.dt, kMin, kMax, S);
         if (kMax - kMin <= 1)
         {
             laneDragSums
             (
-                col, m, x, v, r, vol, oneVolume, in, weights, kMin, kMax, D,
-                lanes
+                col, m, S, x, v, r, vol, oneVolume, in, weights, kMin, kMax,
+                D, lanes
             );
             return;
         }
@@ -2100,7 +2193,7 @@ void segmentRange
     label& kMax
 )
 {
-    provisionalRange(col, m, x, v, dt, kMin, kMax);
+    provisionalRange<false>(col, m, x, v, dt, kMin, kMax, nullptr);
 }
 
 
