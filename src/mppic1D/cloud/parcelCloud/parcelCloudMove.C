@@ -225,31 +225,44 @@ void Foam::mppic1D::parcelCloud::draggedMove
         {
             locateKept(kernel, m, x + p0, v + p0, dt, seg, w);
         }
-        label kNewRange[2];
+        // The volumes of a chunk that differ (null: one), for a chunk in
+        // one segment that the kernel sums for theta^{n+1}
+        bool same = oneVolume;
+        if (!oneVolume)
+        {
+            parcelVolumes(p0, m, vol);
+            same = sameVolume(m, vol);
+        }
+        label kNewRange[2], summed;
+        scalar theta[3][8];
         kernels.moveDragged
         (
             kernel.uniform(), m, x + p0, v + p0, one ? nullptr : seg, w,
             D ? D + p0 : nullptr, radii ? parcels_.radii(p0, m, r) : r, in,
-            one ? kRange[0] : 0, kNew, wNew, kNewRange, vMax
+            one ? kRange[0] : 0, same ? nullptr : vol, kNew, wNew, kNewRange,
+            vMax, theta, summed
         );
 
-        // theta^{n+1} [23] for the next step
-        // (the range known: thetaRunSum need not scan the chunk)
-        if (oneVolume)
+        // theta^{n+1} [23] for the next step: the kernel's lanes, or from
+        // the segments and weights of x^{n+1} (the range known: thetaRunSum
+        // need not scan the chunk; thetaRunSum::add's choice)
+        if (summed == 1)
         {
-            thetaNew.add
+            thetaNew.addSegmentLanes
             (
-                m, kNew, wNew, vol, kNewRange[0], kNewRange[1], true
+                m, kNewRange[0], kNewRange[1], vol[0], theta
             );
+        }
+        else if (summed == 2)
+        {
+            thetaNew.addVolumeLanes(kNewRange[0], theta);
         }
         else
         {
-            // (thetaRunSum::add's choice, with the range known)
-            parcelVolumes(p0, m, vol);
             thetaNew.add
             (
                 m, kNew, wNew, vol, kNewRange[0], kNewRange[1],
-                kNewRange[1] - kNewRange[0] <= 1 && sameVolume(m, vol)
+                kNewRange[1] - kNewRange[0] <= 1 && same
             );
         }
     }

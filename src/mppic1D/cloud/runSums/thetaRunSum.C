@@ -65,12 +65,7 @@ void Foam::mppic1D::thetaRunSum::add
     {
         scalar lanes[3][8];
         simdKernels::active().thetaSegments(m, k, w, kMin, lanes);
-        const scalar n = laneTotal(lanes[2]);
-        addLanes(kMin, m - n, vol[0], lanes[0]);
-        if (kMax > kMin)
-        {
-            addLanes(kMax, n, vol[0], lanes[1]);
-        }
+        addSegmentLanes(m, kMin, kMax, vol[0], lanes);
         return;
     }
 
@@ -102,9 +97,7 @@ void Foam::mppic1D::thetaRunSum::add
     // One segment, volumes that differ: lanes of the volume sums
     scalar lanes[2][8];
     simdKernels::active().thetaVolumes(m, w, vol, lanes);
-    if (kMin != k_) start(kMin);
-    run_[0] += laneTotal(lanes[0]);
-    run_[1] += laneTotal(lanes[1]);
+    addVolumeLanes(kMin, lanes);
 }
 
 

@@ -113,6 +113,23 @@ public:
             const scalar* w
         );
 
+        //- Add m parcels of one volume vol in segments kMin, kMax
+        //  (kMax - kMin <= 1) given the lanes of thetaSegments (simdKernels:
+        //  the weights in the lower and upper segment, the number in the
+        //  upper one)
+        inline void addSegmentLanes
+        (
+            const label m,
+            const label kMin,
+            const label kMax,
+            const scalar vol,
+            const scalar lanes[3][8]
+        );
+
+        //- Add parcels of one segment k given the lanes of thetaVolumes
+        //  (simdKernels: their (1 - w) vol and w vol)
+        inline void addVolumeLanes(const label k, const scalar lanes[2][8]);
+
         //- Write the last run into the padded cells
         void finish();
 };

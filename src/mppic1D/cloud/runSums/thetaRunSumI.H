@@ -46,4 +46,34 @@ inline void Foam::mppic1D::thetaRunSum::addLanes
 }
 
 
+inline void Foam::mppic1D::thetaRunSum::addSegmentLanes
+(
+    const label m,
+    const label kMin,
+    const label kMax,
+    const scalar vol,
+    const scalar lanes[3][8]
+)
+{
+    const scalar n = laneTotal(lanes[2]);
+    addLanes(kMin, m - n, vol, lanes[0]);
+    if (kMax > kMin)
+    {
+        addLanes(kMax, n, vol, lanes[1]);
+    }
+}
+
+
+inline void Foam::mppic1D::thetaRunSum::addVolumeLanes
+(
+    const label k,
+    const scalar lanes[2][8]
+)
+{
+    if (k != k_) start(k);
+    run_[0] += laneTotal(lanes[0]);
+    run_[1] += laneTotal(lanes[1]);
+}
+
+
 // ************************************************************************* //

@@ -190,13 +190,18 @@ struct simdKernels
     //  reflected at the walls; the segment and weight of x^{n+1}, the
     //  range kNewRange of those segments and the largest |v^{n+1}| so far
     //  in eight lanes. k null: every x~ in segment kOne, D given and
-    //  the stress acceleration not interpolated (k and w not read)
+    //  the stress acceleration not interpolated (k and w not read); in an
+    //  interior segment such a chunk may be summed for theta^{n+1} too
+    //  (summed 1: thetaRunSum::addSegmentLanes' lanes of one volume,
+    //  theta[0 .. 2]; 2: with the volumes vol that differ (null: one),
+    //  thetaRunSum::addVolumeLanes' of one segment, theta[0 .. 1]; kNew
+    //  and wNew not formed); otherwise summed 0
     void (*moveDragged)
     (
         const column&, const label m, scalar* x, scalar* v, const label* k,
         const scalar* w, const scalar* D, const float* r, const draggedMove&,
-        const label kOne, label* kNew, scalar* wNew, label kNewRange[2],
-        scalar* vMax
+        const label kOne, const scalar* vol, label* kNew, scalar* wNew,
+        label kNewRange[2], scalar* vMax, scalar theta[3][8], label& summed
     );
 
     //- The sums of m > 0 parcels of the drag per parcel on a uniform

@@ -1141,6 +1141,126 @@ mppic1D_lane void moveDraggedLoop
 }
 
 
+// The lane sums of theta^{n+1} [23] of a chunk that moveOneSegment moves,
+// and the range of s at x^{n+1}
+struct segmentSums
+{
+    scalar a[8], b[8];
+    scalar sMin, sMax;
+};
+
+
+// A chunk whose x~ the sums found in interior segment k0, with D given and
+// the stress acceleration not interpolated: [35], [19] and the reflection
+// (moveDraggedLoop's operations) in one loop of lanes (lane l: parcels
+// j = l mod 8), which sums theta^{n+1} on the guess that every x^{n+1}
+// lies in segment k0 too (w = s - (k0 - 1)): in lanes a the weights, as
+// thetaSegments (one volume), or (Volumes: volumes vol) in a and b
+// (1 - w) vol and w vol, as thetaVolumes; the guess held where the range
+// of s at x^{n+1} lies in the segment. The largest |v^{n+1}| too
+template<bool Volumes>
+mppic1D_lane void moveOneSegment
+(
+    const label m,
+    scalar* __restrict__ x,
+    scalar* __restrict__ v,
+    const scalar* __restrict__ D,
+    const scalar* __restrict__ vol,
+    const label k0,
+    const simdKernels::column& col,
+    const simdKernels::draggedMove& in,
+    scalar* __restrict__ vMax,
+    segmentSums& ss
+)
+{
+    typedef simd::lanesOf<W, 1> R;
+    typedef simd::memoryOf<W, 1> M;
+    auto b = [](const scalar y) { return simd::broadcastOf<W, 1>::value(y); };
+    const R zero = b(0), one = b(1);
+    const R lo = b(col.lo), hi = b(col.hi), xc0 = b(col.xc0), rdx = b(col.rdx);
+    const R dt = b(in.dt), me = b(-in.e);
+    const R ak = b(in.acc[k0]), uk = b(in.uGas[k0]);
+    const R km1 = b(scalar(k0 - 1));
+    R vm = zero, sMin = b(GREAT), sMax = b(-GREAT);
+    const label m8 = m - m % 8;
+
+    // The next chunk's parcels asked for from memory
+    prefetchNext(D, 0, m);
+    prefetchNext(x, 0, m);
+    prefetchNext(v, 0, m);
+    for (int h = 0; h < 8; h += W)
+    {
+        R sa = zero, sb = zero;
+        for (label j8 = 0; j8 < m8; j8 += 8)
+        {
+            const label j = j8 + h;
+            const R xv = M::load(x + j), vv = M::load(v + j);
+            const R dtD = dt*M::load(D + j);
+            const R bb = one/(one + dtD);
+            R vn = bb*(vv + dt*ak) + dtD*bb*uk;
+            R xn = advanced(xv, vn, dt);
+            reflectMoved(me, lo, hi, xn, vn);
+            M::store(x + j, xn);
+            M::store(v + j, vn);
+            vm = simd::maxLanes(vm, simd::magLanes(vn));
+
+            // theta^{n+1} in segment k0
+            const R s = uniformCoordinate(xn, xc0, rdx);
+            sMin = simd::minLanes(sMin, s);
+            sMax = simd::maxLanes(sMax, s);
+            const R w = interiorWeight(s, km1);
+            if (Volumes)
+            {
+                const R vl = M::load(vol + j);
+                sa = sa + (one - w)*vl;
+                sb = sb + w*vl;
+            }
+            else
+            {
+                sa = sa + w;
+            }
+        }
+        M::store(ss.a + h, sa);
+        M::store(ss.b + h, sb);
+    }
+    scalar vTop = simd::registerMax<W>(vm);
+    scalar s0 = simd::registerMin<W>(sMin), s1 = simd::registerMax<W>(sMax);
+
+    // The last m mod 8 parcels into lanes 0 .. m mod 8 - 1
+    const scalar dts = in.dt, mes = -in.e, aks = in.acc[k0];
+    const scalar uks = in.uGas[k0];
+    for (label j = m8; j < m; ++j)
+    {
+        const label l = j - m8;
+        const scalar dtD = dts*D[j];
+        const scalar bb = 1/(1 + dtD);
+        scalar vn = bb*(v[j] + dts*aks) + dtD*bb*uks;
+        scalar xn = advanced(x[j], vn, dts);
+        reflectMoved(mes, col.lo, col.hi, xn, vn);
+        x[j] = xn;
+        v[j] = vn;
+        const scalar av = vn < 0 ? -vn : vn;
+        vTop = av > vTop ? av : vTop;
+        const scalar sj = uniformCoordinate(xn, col.xc0, col.rdx);
+        s0 = sj < s0 ? sj : s0;
+        s1 = sj > s1 ? sj : s1;
+        const scalar wj = interiorWeight(sj, scalar(k0 - 1));
+        if (Volumes)
+        {
+            ss.a[l] += (1 - wj)*vol[j];
+            ss.b[l] += wj*vol[j];
+        }
+        else
+        {
+            ss.a[l] += wj;
+        }
+    }
+    vMax[0] = vTop > vMax[0] ? vTop : vMax[0];
+    ss.sMin = s0;
+    ss.sMax = s1;
+}
+
+
 void moveDragged
 (
     const simdKernels::column& col,
@@ -1153,14 +1273,52 @@ void moveDragged
     const float* __restrict__ r,
     const simdKernels::draggedMove& in,
     const label kOne,
+    const scalar* __restrict__ vol,
     label* __restrict__ kNew,
     scalar* __restrict__ wNew,
     label kNewRange[2],
-    scalar* __restrict__ vMax
+    scalar* __restrict__ vMax,
+    scalar theta[3][8],
+    label& summed
 )
 {
+    summed = 0;
     if (m == 0)
     {
+        return;
+    }
+
+    // A chunk in one interior segment: moved and theta^{n+1} summed in one
+    // loop of lanes, where x^{n+1} lie in that segment too
+    const label N = col.N;
+    if (!k && kOne >= 1 && kOne <= N - 1)
+    {
+        segmentSums ss;
+        if (vol)
+        {
+            moveOneSegment<true>(m, x, v, D, vol, kOne, col, in, vMax, ss);
+        }
+        else
+        {
+            moveOneSegment<false>(m, x, v, D, vol, kOne, col, in, vMax, ss);
+        }
+        kNewRange[0] = uniformSegment(ss.sMin, N);
+        kNewRange[1] = uniformSegment(ss.sMax, N);
+        if (kNewRange[0] == kOne && kNewRange[1] == kOne)
+        {
+            for (label l = 0; l < 8; ++l)
+            {
+                theta[0][l] = ss.a[l];
+                theta[1][l] = vol ? ss.b[l] : 0;
+                theta[2][l] = 0;
+            }
+            summed = vol ? 2 : 1;
+        }
+        else
+        {
+            locateUniform<false>(m, x, v, col, in.dt, kNew, wNew);
+            segmentRange(m, kNew, kNewRange[0], kNewRange[1]);
+        }
         return;
     }
     if (in.drag && !in.law)
