@@ -90,14 +90,15 @@ void Foam::mppic1D::parcelCloud::twoPassMove
                   : (w[j] - 0.5)*forcing.accHi[k];
             }
 
-            // [35], coded with 1/(1 + dt D) and dt D/(1 + dt D) so that
-            // D = 1e20 stays finite
+            // [35]
             scalar vn;
             if (drag)
             {
-                const scalar dtD = dt*D[j];
-                const scalar b = 1/(1 + dtD);
-                vn = b*(v[p] + dt*ak) + dtD*b*uGas[k];
+                vn =
+                    parcelMotion::draggedVelocity
+                    (
+                        scalar(1), dt, D[j], v[p], ak, uGas[k]
+                    );
             }
             else
             {

@@ -61,6 +61,26 @@ mppic1D_motion T velocity(const T& B, const T& A, const T& v)
 }
 
 
+//- [35] with drag D: v^{n+1} = b (v^n + dt a) + dt D b u~_G, coded with
+//  b = 1/(1 + dt D) and dt D b so that D = 1e20 stays finite (one: 1 as
+//  a T)
+template<class T>
+mppic1D_motion T draggedVelocity
+(
+    const T& one,
+    const T& dt,
+    const T& D,
+    const T& v,
+    const T& a,
+    const T& uG
+)
+{
+    const T dtD = dt*D;
+    const T b = one/(one + dtD);
+    return b*(v + dt*a) + dtD*b*uG;
+}
+
+
 //- [19] x^{n+1} = x^n + v^{n+1} dt, and x~ [24] = x + v dt
 template<class T>
 mppic1D_motion T advanced(const T& x, const T& v, const T& dt)

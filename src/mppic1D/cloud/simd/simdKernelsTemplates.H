@@ -1125,9 +1125,12 @@ mppic1D_lane void moveDraggedLoop
         scalar vn;
         if (Drag)
         {
-            const scalar dtD = dt*D[j];
-            const scalar b = 1/(1 + dtD);
-            vn = b*(v[j] + dt*ak) + dtD*b*entry<Few>(uGas, kj, kMin, u0, u1, u1);
+            vn =
+                draggedVelocity
+                (
+                    scalar(1), dt, D[j], v[j], ak,
+                    entry<Few>(uGas, kj, kMin, u0, u1, u1)
+                );
         }
         else
         {
@@ -1195,9 +1198,7 @@ mppic1D_lane void moveOneSegment
         {
             const label j = j8 + h;
             const R xv = M::load(x + j), vv = M::load(v + j);
-            const R dtD = dt*M::load(D + j);
-            const R bb = one/(one + dtD);
-            R vn = bb*(vv + dt*ak) + dtD*bb*uk;
+            R vn = draggedVelocity(one, dt, M::load(D + j), vv, ak, uk);
             R xn = advanced(xv, vn, dt);
             reflectMoved(me, lo, hi, xn, vn);
             M::store(x + j, xn);
@@ -1232,9 +1233,7 @@ mppic1D_lane void moveOneSegment
     for (label j = m8; j < m; ++j)
     {
         const label l = j - m8;
-        const scalar dtD = dts*D[j];
-        const scalar bb = 1/(1 + dtD);
-        scalar vn = bb*(v[j] + dts*aks) + dtD*bb*uks;
+        scalar vn = draggedVelocity(scalar(1), dts, D[j], v[j], aks, uks);
         scalar xn = advanced(x[j], vn, dts);
         reflectMoved(mes, col.lo, col.hi, xn, vn);
         x[j] = xn;
