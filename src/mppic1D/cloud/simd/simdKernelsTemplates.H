@@ -48,10 +48,13 @@ Description
     registers (laneSumsLoop, D kept; with the Re term Re^(2/3) of the
     chunk first, in loops of its own); for other chunks provisional
     locates x~ and evaluates D per parcel, and dragSums forms the terms
-    and their lanes. moveDragged
-    moves the chunk with the kept D, or without the Re term, with the void
-    fraction interpolated and radii per species forms D again
-    (interpolatedLawLoop: lawLoop's operations, none kept). Those are
+    and their lanes (x~ located once: provisionalRange keeps each s).
+    moveDragged moves the chunk with the kept D, or without the Re term,
+    with the void fraction interpolated and radii per species forms D
+    again (interpolatedLawLoop: lawLoop's operations, none kept); a chunk
+    in one interior segment with D kept moves in one loop of lanes that
+    sums theta^{n+1} too, where x^{n+1} stays in the segment
+    (moveOneSegment). Those are
     loops that the compiler vectorises: the table entries of a chunk in one or two segments are
     selected from registers, the others read one by one. The operations are those of parcelCloud's two passes in their
     order, but for Re^(2/3) (dragLaw::twoThirdsPower); elementwise, so
