@@ -563,12 +563,24 @@ inline scalar laneTotal(const scalar* l)
 }
 
 
-//- Whether the m volumes are one (equal bits; integer or-reduction)
+//- Whether the m volumes are one (equal bits; integer or-reductions of
+//  eight at a time, which stop at the first eight that differ: volumes
+//  per parcel differ from the second parcel on)
 inline bool sameVolume(const label m, const scalar* __restrict__ vol)
 {
     uint64_t v0, differ = 0;
     std::memcpy(&v0, vol, sizeof(v0));
-    for (label j = 0; j < m; ++j)
+    label j = 0;
+    for (; j + 8 <= m && differ == 0; j += 8)
+    {
+        for (label l = 0; l < 8; ++l)
+        {
+            uint64_t vj;
+            std::memcpy(&vj, vol + j + l, sizeof(vj));
+            differ |= vj ^ v0;
+        }
+    }
+    for (; j < m && differ == 0; ++j)
     {
         uint64_t vj;
         std::memcpy(&vj, vol + j, sizeof(vj));
