@@ -346,8 +346,9 @@ static void testDrag()
     }
 
     // Re^(2/3) of the kernels: a vector of Re (the vector kernels' form)
-    // gives the scalar's bits, within 1e-15 of cbrt(Re^2) from 1e-6 up
-    // (0 and below 1e-300: a term below 1e-200 of D_s)
+    // gives the scalar's bits, within 1e-11 of cbrt(Re^2) from 1e-6 up
+    // (0 and below 1e-300: a term below 1e-200 of D_s), and over a sweep
+    // of the Re that occur, 1e-8 to 1e4 (dragLaw.H: 8.1e-12)
     {
         typedef scalar V __attribute__((vector_size(8*sizeof(scalar))));
         typedef uint64_t U __attribute__((vector_size(8*sizeof(uint64_t))));
@@ -374,9 +375,30 @@ static void testDrag()
                 }
             }
         }
+        const label nSweep = 400000;
+        scalar sweepErr = 0;
+        for (label h = 0; h < nSweep; h += 8)
+        {
+            V x;
+            for (label l = 0; l < 8; ++l)
+            {
+                x[l] = 1e-8*std::pow(1e12, scalar(h + l)/(nSweep - 1));
+            }
+            const V y = dragLaw::twoThirdsPowerOf<V, U>(x);
+            for (label l = 0; l < 8 && h + l < nSweep; ++l)
+            {
+                const scalar s = dragLaw::twoThirdsPower(x[l]);
+                same = same && std::memcmp(&s, &y[l], sizeof(s)) == 0;
+                const scalar ref = std::cbrt(sqr(x[l]));
+                sweepErr = max(sweepErr, mag(s - ref)/ref);
+            }
+        }
         check("drag.twoThirdsPower.vector", same, "(the scalar's bits)");
-        check("drag.twoThirdsPower.cbrt", err < 1e-15,
+        check("drag.twoThirdsPower.cbrt", err < 1e-11,
             "(largest relative difference to cbrt(Re^2) " + num(err) + ")");
+        check("drag.twoThirdsPower.sweep", sweepErr < 1e-11,
+            "(Re 1e-8 to 1e4: largest relative difference to cbrt(Re^2) "
+          + num(sweepErr) + ")");
     }
 }
 

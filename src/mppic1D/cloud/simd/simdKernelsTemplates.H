@@ -1515,9 +1515,9 @@ struct laneParcels
 
 // Re^(2/3) of the n scalars at a in place (dragLaw::twoThirdsPowerOf) in
 // one vector of n: its operations, split into registers by the compiler,
-// go a register after another, so that the chains of the Newton steps of
-// n/Wr registers overlap in the processor (a register's alone is a chain
-// of about a hundred cycles)
+// go a register after another, so that the chains of the correction and
+// the Newton step of n/Wr registers overlap in the processor (a
+// register's alone is a chain of about seventy cycles)
 template<int n>
 mppic1D_lane void twoThirdsPowers(scalar* __restrict__ a)
 {
@@ -1727,8 +1727,9 @@ mppic1D_lane void addLaneTerms
 // with Weights twenty, beyond the sixteen of avx2 and sse2); the last
 // m mod 8 parcels in lanes 0 .. m mod 8 - 1, one a time. With the Re term
 // Re^(2/3) of the registers first, in two loops of their own (Re, then
-// Re^(2/3) in vectors of several registers, twoThirdsPowers): the Newton
-// steps are a long chain, which a loop of little else overlaps best
+// Re^(2/3) in vectors of several registers, twoThirdsPowers): the
+// correction and the Newton step are a long chain, which a loop of little
+// else overlaps best
 template
 <
     bool Span, bool PerRadius, bool Reynolds, bool InterpEps, bool OneVolume,

@@ -31,10 +31,11 @@ Description
     models have always formed it).
 
     Re^(2/3): the models take std::cbrt(Re^2); the kernels twoThirdsPower
-    (twoThirdsPowerOf of a scalar or of a vector of them), a fixed number
-    of Newton steps without a library call or a division, which vectorises
-    on every instruction set and gives the same bits on each (elementwise
-    IEEE operations only), within 1e-15 relative of std::cbrt(Re^2).
+    (twoThirdsPowerOf of a scalar or of a vector of them), a cubic
+    correction and one Newton step without a library call or a division,
+    which vectorises on every instruction set and gives the same bits on
+    each (elementwise IEEE operations only), within 8.1e-12 relative of
+    std::cbrt(Re^2) (from below, but for round-off).
 
 \*---------------------------------------------------------------------------*/
 
@@ -147,9 +148,14 @@ struct dragLaw
 
         //- Re^(2/3) of Re >= +0 (finite) as Re z, z = Re^(-1/3) from the
         //  bits of Re (bits(z) = K - bits(Re)/3, in doubles: exact
-        //  integers below 2^52) and four Newton steps z (4 - Re z^3)/3,
-        //  which take the guess's 3.5% to round-off (2e-16). Re below
-        //  1e-300 takes the z of 1e-300 (its term is below 1e-200 of D_s).
+        //  integers below 2^52), within 3.5%: t = Re z^3 lies in
+        //  0.9008 .. 1.1063, on which the cubic p(t) (a near-minimax fit
+        //  of t^(-1/3), relative error 2.0e-6) corrects z to z p(t); one
+        //  Newton step z (4 - Re z^3)/3 then takes the error d to
+        //  -2 d^2: Re^(2/3) within 8.1e-12 relative, from below (Re 1e-290
+        //  to 1e290; four Newton steps from the guess, 24 operations
+        //  against these 16, gave round-off). Re below 1e-300 takes the z
+        //  of 1e-300 (its term is below 1e-200 of D_s).
         //  U: the unsigned 64-bit integers of V (uint64_t, or their
         //  vector), for the bits
         template<class V, class U>
@@ -179,9 +185,17 @@ struct dragLaw
             zb = (zb & 0xFFFFFFFFFFFFFULL) << 12;
             V z;
             std::memcpy(&z, &zb, sizeof(z));
-            z = z*((4 - R*(z*z*z))*(1.0/3.0));
-            z = z*((4 - R*(z*z*z))*(1.0/3.0));
-            z = z*((4 - R*(z*z*z))*(1.0/3.0));
+            const V t = R*(z*z*z);
+            z = z
+               *(
+                    1.7295986972490438
+                  + t
+                   *(
+                        -1.2983822002285228
+                      + t
+                       *(0.7413014704511112 + t*-0.1725199702837047)
+                    )
+                );
             z = z*((4 - R*(z*z*z))*(1.0/3.0));
             return Re*z;
         }
