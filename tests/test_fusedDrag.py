@@ -7,7 +7,7 @@ D per parcel in the vector kernels (simdKernels::provisional,
 dragSums and moveDragged), the sums and then the move with the D of
 the sums; fusedParcelPass false keeps the scalar two passes, the
 reference. Re^(2/3) is std::cbrt(Re^2) there and dragLaw::twoThirdsPower
-(Newton steps, within a few ulp) in the kernels, and the kernels add the
+(a cubic correction and a Newton step, within 8.1e-12) in the kernels, and the kernels add the
 sums of a chunk in one or two segments in eight lanes where the two passes
 add parcel by parcel, so the two differ by round-off amplified over the
 steps; with no Re term and chunks over many segments (500 parcels: the
