@@ -152,29 +152,22 @@ struct dragLaw
         //  0.9008 .. 1.1063, on which the cubic p(t) (a near-minimax fit
         //  of t^(-1/3), relative error 2.0e-6) corrects z to z p(t); one
         //  Newton step z (4 - Re z^3)/3 then takes the error d to
-        //  -2 d^2: Re^(2/3) within 8.1e-12 relative, from below (Re 1e-290
+        //  -2 d^2: Re^(2/3) within 8.1e-12 relative, from below (Re 1e-280
         //  to 1e290; four Newton steps from the guess, 24 operations
-        //  against these 16, gave round-off). Re below 1e-300 takes the z
-        //  of 1e-300 (its term is below 1e-200 of D_s).
+        //  against these 16, gave round-off). Below, z is that of
+        //  Re + 1e-300 (its term is below 1e-180 of D_s).
         //  U: the unsigned 64-bit integers of V (uint64_t, or their
         //  vector), for the bits
         template<class V, class U>
         mppic1D_dragInline static V twoThirdsPowerOf(const V& Re)
         {
             const scalar two52 = 4503599627370496.0;
-            // Re >= +0: its bits order as its values (below 2^63); below
-            // those of 1e-300 they are taken as 1e-300: i - iMin wraps to
-            // the top bit, which selects iMin. (In integer operations
-            // without a comparison: a selection of doubles the compiler
-            // may move past the operations below, which then overflow, and
-            // trap, in the lanes it drops; one of unsigned integers it
-            // makes scalar in vectors wider than a register)
-            const U iMin = U{} + 0x01a56e1fc2f8f359ULL;
+            // R = Re + 1e-300, normal for Re = 0 or subnormal (the cubes
+            // below stay finite) and Re itself from 2^-943 = 1.3e-284 up (1e-300
+            // below half its ulp): one addition in place of a selection
+            const V R = Re + 1e-300;
             U i;
-            std::memcpy(&i, &Re, sizeof(i));
-            i = i + ((iMin - i) & (U{} - ((i - iMin) >> 63)));
-            V R;
-            std::memcpy(&R, &i, sizeof(R));
+            std::memcpy(&i, &R, sizeof(i));
             const U nb = (i >> 12) | 0x4330000000000000ULL;
             V n;
             std::memcpy(&n, &nb, sizeof(n));
