@@ -110,12 +110,25 @@ inline lanes dot(const rows& T, const lanes v)
     return lanes{a[0], b[0]} + lanes{a[1], b[1]};
 }
 
+//- det P
+inline scalar det(const rows& P)
+{
+    return P.r0[0]*P.r1[1] - P.r0[1]*P.r1[0];
+}
+
+//- adj(P), the transposed cofactors
+inline rows adj(const rows& P)
+{
+    return rows{lanes{P.r1[1], -P.r0[1]}, lanes{-P.r1[0], P.r0[0]}};
+}
+
 //- inv(P) as OpenFOAM's inv(tensor2D): the cofactors over det P (two
 //  divisions of pairs)
 inline rows inv(const rows& P)
 {
-    const lanes d = splat(P.r0[0]*P.r1[1] - P.r0[1]*P.r1[0]);
-    return rows{lanes{P.r1[1], -P.r0[1]}/d, lanes{-P.r1[0], P.r0[0]}/d};
+    const lanes d = splat(det(P));
+    const rows a = adj(P);
+    return rows{a.r0/d, a.r1/d};
 }
 
 
@@ -138,8 +151,8 @@ public:
 
         explicit inverse(const rows& P)
         :
-            adj_{lanes{P.r1[1], -P.r0[1]}, lanes{-P.r1[0], P.r0[0]}},
-            rDet_(splat(1/(P.r0[0]*P.r1[1] - P.r0[1]*P.r1[0])))
+            adj_(adj(P)),
+            rDet_(splat(1/det(P)))
         {}
 
 
