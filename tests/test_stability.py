@@ -137,8 +137,10 @@ def select():
     # Collision damping (relaxation, nonEquilibrium e 0.9; stability.py's
     # group damping). D = 0: the damping keeps each cell's particle
     # momentum, so the mean velocity of the free fall at 0.3 s stays within
-    # 1% of -g(1 - rho_G/rho_s)t, as without damping, and the layer lands
-    # (stability.md: over-packed at 11.9 s)
+    # 1% of -g(1 - rho_G/rho_s)t, as without damping, and the layer lands.
+    # Whether it gets there turns on round-off (doc/scheme.md 5.1: with
+    # deltaT 1e-3 (1 + k 1e-10), k = 0 to 5, two of six runs stop before
+    # 2 s): a change of the last bits anywhere can flip this row
     take("D0_damped", endTime=2.0,
          checks=[stability.free_fall, stability.landed])
     # damping between species of different sizes: problem 9's large top
