@@ -46,6 +46,9 @@ below and above U_mf, time steps up to the largest that hold, sudden
 starts, and above the terminal velocity against an outlet whose particles
 reflect or leave.
 
+The group "round-off" runs D = 0 (the rows D0 and D0_damped) again at
+five time steps that differ from 1e-3 in the tenth significant digit.
+
 The group "damping" repeats the hard cases with collision damping
 (damped_rows, one set per entry of DAMPED): the largest time steps that hold
 without it, free fall onto the wall (D = 0), a single parcel, and the
@@ -1285,8 +1288,24 @@ def matrix():
                               species_order]))
     for tag, text, cloud, group in DAMPED:
         damped_rows(add, tag, text, cloud, group)
+    round_off_rows(M, add)
     open_end_rows(add)
     return M
+
+
+def round_off_rows(M, add):
+    """D = 0 with and without damping (the rows D0 and D0_damped) again,
+    deltaT 1e-3 changed in its tenth significant digit: whether the layer
+    gets to 20 s turns on round-off (doc/scheme.md 5.1), which one run of
+    each cannot show."""
+    base = {s["name"]: s for s in M}
+    for name in ("D0", "D0_damped"):
+        for k in range(1, 6):
+            s = copy.deepcopy(base[name])
+            s.update(name="%s_dt%d" % (name, k), group="round-off",
+                     dt=1e-3*(1 + k*1e-10),
+                     what="%s, deltaT 1e-3 (1 + %d e-10)" % (s["what"], k))
+            add(s)
 
 
 def open_end_rows(add):
