@@ -394,7 +394,30 @@ void Foam::mppic1D::gridSystem::assembleFiltered
         faceDTau_.data(), faceGHi_.data(), faceGLo_.data()
     );
 
-    // One loop per coupling and use of the gas (constants in the loop)
+    // One loop per coupling and use of the gas (constants in the loop).
+    // The arrays through local pointers: a store through a member's
+    // data would make the compiler load every member's pointer again
+    const scalar* __restrict__ invP = inv.cdata();
+    const scalar* __restrict__ AcP = coeffA_.cdata();
+    const scalar* __restrict__ CP = coeffC_.cdata();
+    const scalar* __restrict__ wMP = faceWM_.cdata();
+    const scalar* __restrict__ thetaFP = thetaF_.cdata();
+    const scalar* __restrict__ rAhP = rAh_.cdata();
+    const scalar* __restrict__ dTauP = faceDTau_.cdata();
+    const scalar* __restrict__ GHiP = faceGHi_.cdata();
+    const scalar* __restrict__ GLoP = faceGLo_.cdata();
+    const scalar* __restrict__ m0P = m0_.cdata();
+    const scalar* __restrict__ q0P = q0_.cdata();
+    const vector2D* __restrict__ mLP = mL_.cdata();
+    const vector2D* __restrict__ mRP = mR_.cdata();
+    const vector2D* __restrict__ qLP = qL_.cdata();
+    const vector2D* __restrict__ qRP = qR_.cdata();
+    const FixedList<scalar, 3>* __restrict__ shareVP = shareV_.cdata();
+    const FixedList<scalar, 3>* __restrict__ shareBP = shareB_.cdata();
+    scalar* __restrict__ m0WP = m0W_.data();
+    scalar* __restrict__ q0WP = q0W_.data();
+    FixedList<vector2D, 4>* __restrict__ mWP = mW_.data();
+    FixedList<vector2D, 4>* __restrict__ qWP = qW_.data();
     auto segments = [&](auto sharesTag, auto gasTag)
     {
         constexpr bool shares = decltype(sharesTag)::value;
@@ -409,9 +432,9 @@ void Foam::mppic1D::gridSystem::assembleFiltered
             {
                 interpolation.segmentWeights(k, N, w);
             }
-            const scalar Ac = coeffA_[k];
-            const scalar C = coeffC_[k];
-            const scalar wM = faceWM_[k];
+            const scalar Ac = AcP[k];
+            const scalar C = CP[k];
+            const scalar wM = wMP[k];
 
             // Slots c = 0 .. 3 are the cells k-2 .. k+1
             FixedList<vector2D, 4> mS(Zero), qS(Zero);
@@ -419,41 +442,45 @@ void Foam::mppic1D::gridSystem::assembleFiltered
             for (label o = -1; o <= 1; ++o)
             {
                 const label f = k + o;
-                const scalar sV = shares ? shareV_[k][o + 1] : 0;
-                const scalar sB = shares ? shareB_[k][o + 1] : 0;
+                const scalar sV = shares ? shareVP[k][o + 1] : 0;
+                const scalar sB = shares ? shareBP[k][o + 1] : 0;
                 if (!((shares ? sV : w[o + 1]) > 0)) continue;
-                const scalar dtau = faceDTau_[f];
-                const scalar GHi = faceGHi_[f], GLo = faceGLo_[f];
+                const scalar dtau = dTauP[f];
+                const scalar GHi = GHiP[f], GLo = GLoP[f];
                 const label cHi = f - k + 2, cLo = cHi - 1;
 
                 // [36]: the drag-coupled part of the parcels' stress force
                 const scalar mc =
                     !gasActive ? 0
-                  : shares ? wM*(sV - sB)*rAh_[k]*inv[f]
-                  : wM*w[o + 1]*(thetaF_[k] - C)*inv[f];
+                  : shares ? wM*(sV - sB)*rAhP[k]*invP[f]
+                  : wM*w[o + 1]*(thetaFP[k] - C)*invP[f];
                 m0S -= mc*dtau;
                 mS[cHi].y() -= mc*GHi;
                 mS[cLo].y() += mc*GLo;
 
                 // [42]: the part of it the parcels keep
                 const scalar qc =
-                    shares ? rdtS*sB*rAh_[k]*inv[f] : rdtS*w[o + 1]*C*inv[f];
+                    shares
+                  ? rdtS*sB*rAhP[k]*invP[f]
+                  : rdtS*w[o + 1]*C*invP[f];
                 q0S -= qc*dtau;
                 qS[cHi].y() -= qc*GHi;
                 qS[cLo].y() += qc*GLo;
             }
 
-            m0W_[k] = m0_[k] + m0S;
-            q0W_[k] = q0_[k] + rdtS*Ac*m0S + q0S;
+            m0WP[k] = m0P[k] + m0S;
+            q0WP[k] = q0P[k] + rdtS*Ac*m0S + q0S;
+            FixedList<vector2D, 4>& mWk = mWP[k];
+            FixedList<vector2D, 4>& qWk = qWP[k];
             for (label c = 0; c < 4; ++c)
             {
-                mW_[k][c] = mS[c];
-                qW_[k][c] = rdtS*Ac*mS[c] + qS[c];
+                mWk[c] = mS[c];
+                qWk[c] = rdtS*Ac*mS[c] + qS[c];
             }
-            mW_[k][1] += mL_[k];
-            mW_[k][2] += mR_[k];
-            qW_[k][1] += qL_[k];
-            qW_[k][2] += qR_[k];
+            mWk[1] += mLP[k];
+            mWk[2] += mRP[k];
+            qWk[1] += qLP[k];
+            qWk[2] += qRP[k];
         }
     };
     typedef std::true_type yes;
@@ -467,39 +494,62 @@ void Foam::mppic1D::gridSystem::assembleFiltered
     // (its constant flux enters the source with +, its derivatives the
     // band with -), face i + 1 the upper (the opposite signs), in that
     // order. Block o of the row (cell i + o) takes slot o + 2 of face i
-    // and slot o + 1 of face i + 1, formed in registers and stored once
-    const scalarField& a = gas.alphaRho();
-    Field<vector2D>& R = wideSystem_.source();
-    for (label i = 0; i < N; ++i)
+    // and slot o + 1 of face i + 1, formed in registers and stored once.
+    // The rows 2 .. N-3 have every block and both faces: their tests are
+    // left out (ends false)
+    const scalar* __restrict__ aP = gas.alphaRho().cdata();
+    const scalar* __restrict__ thetaTilde = sums.thetaTilde.cdata();
+    const scalar* __restrict__ dtDx = dtDx_.cdata();
+    vector2D* __restrict__ R = wideSystem_.source().data();
+    tensor2D* __restrict__ band[5];
+    for (label o = -2; o <= 2; ++o)
     {
-        const scalar c = dtDx_[i];
-        const bool lower = i >= 1, upper = i + 1 < N;
+        band[o + 2] = wideSystem_.band(o).data();
+    }
+    auto row = [&](const label i, auto endsTag)
+    {
+        constexpr bool ends = decltype(endsTag)::value;
+        const scalar c = dtDx[i];
+        const bool lower = !ends || i >= 1, upper = !ends || i + 1 < N;
 
-        vector2D Ri(a[i], sums.thetaTilde[i]);
-        if (lower) Ri += c*vector2D(m0W_[i], q0W_[i]);
-        if (upper) Ri -= c*vector2D(m0W_[i + 1], q0W_[i + 1]);
+        vector2D Ri(aP[i], thetaTilde[i]);
+        if (lower) Ri += c*vector2D(m0WP[i], q0WP[i]);
+        if (upper) Ri -= c*vector2D(m0WP[i + 1], q0WP[i + 1]);
         R[i] = Ri;
 
         for (label o = -2; o <= 2; ++o)
         {
             tensor2D B = o == 0 ? tensor2D::I : tensor2D(Zero);
-            if (i + o >= 0 && i + o < N)
+            if (!ends || (i + o >= 0 && i + o < N))
             {
                 if (lower && o <= 1)
                 {
-                    const vector2D& m = mW_[i][o + 2];
-                    const vector2D& q = qW_[i][o + 2];
+                    const vector2D& m = mWP[i][o + 2];
+                    const vector2D& q = qWP[i][o + 2];
                     B -= c*tensor2D(m.x(), m.y(), q.x(), q.y());
                 }
                 if (upper && o >= -1)
                 {
-                    const vector2D& m = mW_[i + 1][o + 1];
-                    const vector2D& q = qW_[i + 1][o + 1];
+                    const vector2D& m = mWP[i + 1][o + 1];
+                    const vector2D& q = qWP[i + 1][o + 1];
                     B += c*tensor2D(m.x(), m.y(), q.x(), q.y());
                 }
             }
-            wideSystem_.band(o)[i] = B;
+            band[o + 2][i] = B;
         }
+    };
+    const label interiorEnd = max(N - 2, label(2));
+    for (label i = 0; i < min(label(2), N); ++i)
+    {
+        row(i, yes());
+    }
+    for (label i = 2; i < interiorEnd; ++i)
+    {
+        row(i, no());
+    }
+    for (label i = interiorEnd; i < N; ++i)
+    {
+        row(i, yes());
     }
 }
 
@@ -604,12 +654,26 @@ void Foam::mppic1D::gridSystem::backSubstitute
     const scalarField& pa = gas.dpdAlphaRho();
     const scalarField& pb = gas.dpdTheta();
 
-    // p~ [21], tau~ [26]
-    forAll(X_, i)
+    // p~ [21], tau~ [26] (the arrays through local pointers, as in
+    // assembleFiltered)
     {
-        const scalar b = X_[i].y();
-        pTilde_[i] = p0_[i] + pa[i]*X_[i].x() + pb[i]*b;
-        tauTilde_[i] = stress ? tau0_[i] + G_[i]*b : 0;
+        const label n = X_.size();
+        const vector2D* __restrict__ XP = X_.cdata();
+        const scalar* __restrict__ p0P = p0_.cdata();
+        const scalar* __restrict__ paP = pa.cdata();
+        const scalar* __restrict__ pbP = pb.cdata();
+        const scalar* __restrict__ t0P = tau0_.cdata();
+        const scalar* __restrict__ GP = G_.cdata();
+        scalar* __restrict__ pTP = pTilde_.data();
+        scalar* __restrict__ tTP = tauTilde_.data();
+        for (label i = 0; i < n; ++i)
+        {
+            pTP[i] = p0P[i] + paP[i]*XP[i].x() + pbP[i]*XP[i].y();
+        }
+        for (label i = 0; i < n; ++i)
+        {
+            tTP[i] = stress ? t0P[i] + GP[i]*XP[i].y() : 0;
+        }
     }
 
     // The non-drag acceleration of [35] in a segment, from the gradients
@@ -644,24 +708,47 @@ void Foam::mppic1D::gridSystem::backSubstitute
     if (filtered_)
     {
         // (M and Q as the two rows of a block, block2)
+        // The faces 2 .. N-2 have all four cells: their tests are left
+        // out (ends false)
         using namespace block2;
-        for (label k = 1; k < N; ++k)
+        const scalar* __restrict__ m0WP = m0W_.cdata();
+        const scalar* __restrict__ q0WP = q0W_.cdata();
+        const FixedList<vector2D, 4>* __restrict__ mWP = mW_.cdata();
+        const FixedList<vector2D, 4>* __restrict__ qWP = qW_.cdata();
+        const vector2D* __restrict__ XP = X_.cdata();
+        scalar* __restrict__ MnewP = Mnew.data();
+        scalar* __restrict__ QP = Q_.data();
+        auto face = [&](const label k, auto endsTag)
         {
-            lanes MQ{m0W_[k], q0W_[k]};
+            constexpr bool ends = decltype(endsTag)::value;
+            lanes MQ{m0WP[k], q0WP[k]};
             for (label c = 0; c < 4; ++c)
             {
                 const label cell = k + c - 2;
-                if (cell < 0 || cell >= N) continue;
+                if (ends && (cell < 0 || cell >= N)) continue;
                 MQ =
                     MQ
                   + dot
                     (
-                        rows{load(mW_[k][c]), load(qW_[k][c])},
-                        load(X_[cell])
+                        rows{load(mWP[k][c]), load(qWP[k][c])},
+                        load(XP[cell])
                     );
             }
-            Mnew[k] = MQ[0];
-            Q_[k] = MQ[1];
+            MnewP[k] = MQ[0];
+            QP[k] = MQ[1];
+        };
+        const label interiorEnd = max(N - 1, label(2));
+        for (label k = 1; k < min(label(2), N); ++k)
+        {
+            face(k, std::true_type());
+        }
+        for (label k = 2; k < interiorEnd; ++k)
+        {
+            face(k, std::false_type());
+        }
+        for (label k = interiorEnd; k < N; ++k)
+        {
+            face(k, std::true_type());
         }
     }
     else
@@ -790,13 +877,17 @@ void Foam::mppic1D::gridSystem::solve
     }
 
     // Explicit upwind convective term [16] per cell
+    // (the arrays through local pointers, as in assembleFiltered)
     convection_ = 0;
     if (gas.active())
     {
-        forAll(convection_, i)
+        const scalar* __restrict__ MP = M.cdata();
+        const scalar* __restrict__ uFP = uF.cdata();
+        scalar* __restrict__ conv = convection_.data();
+        for (label i = 0; i < N; ++i)
         {
-            const scalar mm = 0.5*(M[i] + M[i + 1]);
-            convection_[i] = mm*(mm > 0 ? uF[i] : uF[i + 1]);
+            const scalar mm = 0.5*(MP[i] + MP[i + 1]);
+            conv[i] = mm*(mm > 0 ? uFP[i] : uFP[i + 1]);
         }
     }
 
@@ -805,11 +896,24 @@ void Foam::mppic1D::gridSystem::solve
     const scalarField& p = gas.p();
     const scalarField& pa = gas.dpdAlphaRho();
     const scalarField& pb = gas.dpdTheta();
-    tau0_ = 0;
-    forAll(p0_, i)
     {
-        p0_[i] = p[i] - pa[i]*a[i] - pb[i]*theta[i];
-        if (stress) tau0_[i] = tau_[i] - G_[i]*theta[i];
+        const scalar* __restrict__ pP = p.cdata();
+        const scalar* __restrict__ paP = pa.cdata();
+        const scalar* __restrict__ pbP = pb.cdata();
+        const scalar* __restrict__ aP = a.cdata();
+        const scalar* __restrict__ thetaP = theta.cdata();
+        const scalar* __restrict__ tauP = tau_.cdata();
+        const scalar* __restrict__ GP = G_.cdata();
+        scalar* __restrict__ p0P = p0_.data();
+        scalar* __restrict__ t0P = tau0_.data();
+        for (label i = 0; i < N; ++i)
+        {
+            p0P[i] = pP[i] - paP[i]*aP[i] - pbP[i]*thetaP[i];
+        }
+        for (label i = 0; i < N; ++i)
+        {
+            t0P[i] = stress ? tauP[i] - GP[i]*thetaP[i] : 0;
+        }
     }
 
     // The paper linearises tau about theta^n [26]. With stressIterations
