@@ -26,6 +26,7 @@ Description
     flux derivatives and dominate.
 
 SourceFiles
+    blockPentadiagonal2I.H
     blockPentadiagonal2.C
 
 \*---------------------------------------------------------------------------*/
@@ -92,7 +93,18 @@ public:
         Field<vector2D>& source() { return source_; }
 
         //- Solve; the system's blocks and source are left intact
-        void solve(Field<vector2D>& x);
+        void solve(Field<vector2D>& x)
+        {
+            solve(x, [](const label) {});
+        }
+
+        //- Solve with the rows formed as the elimination reaches them:
+        //  formRow(i) stores row i's blocks (band) and source, once per
+        //  row, in order, a few rows ahead of the elimination. Forming a
+        //  row is independent work that fills the elimination's chain
+        //  of dependent operations (a 2x2 inverse and two products a row)
+        template<class FormRow>
+        inline void solve(Field<vector2D>& x, const FormRow& formRow);
 
         //- Relative residual: each component's max |R - A x| over the
         //  max |R| of that component (the two unknowns differ in units)
@@ -104,6 +116,10 @@ public:
 
 } // End namespace mppic1D
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "blockPentadiagonal2I.H"
 
 #endif
 

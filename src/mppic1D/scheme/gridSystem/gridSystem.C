@@ -290,10 +290,16 @@ void Foam::mppic1D::gridSystem::assemble
     };
     if (filtered_)
     {
+        // The rows are formed as the solve reaches them (solve), apart
+        // from those of open ends: all rows first, then the ends'
         facesFor(no());
         assembleFiltered(dt, gas, cloud, sums, interpolation);
         if (gas.ends().open())
         {
+            for (label i = 0; i < N; ++i)
+            {
+                filteredRow(i, a, sums.thetaTilde);
+            }
             assembleEnds
             (
                 dt, gas, cloud, wideSystem_.band(0), wideSystem_.source()
@@ -489,7 +495,16 @@ void Foam::mppic1D::gridSystem::assembleFiltered
     else if (perParcel_) segments(yes(), no());
     else if (gasActive) segments(no(), yes());
     else segments(no(), no());
+}
 
+
+inline void Foam::mppic1D::gridSystem::filteredRow
+(
+    const label i,
+    const scalarField& a,
+    const scalarField& thetaTilde
+)
+{
     // Rows [14], [39], row by row: face i is the lower face of cell i
     // (its constant flux enters the source with +, its derivatives the
     // band with -), face i + 1 the upper (the opposite signs), in that
@@ -497,25 +512,21 @@ void Foam::mppic1D::gridSystem::assembleFiltered
     // and slot o + 1 of face i + 1, formed in registers and stored once.
     // The rows 2 .. N-3 have every block and both faces: their tests are
     // left out (ends false)
-    const scalar* __restrict__ aP = gas.alphaRho().cdata();
-    const scalar* __restrict__ thetaTilde = sums.thetaTilde.cdata();
-    const scalar* __restrict__ dtDx = dtDx_.cdata();
-    vector2D* __restrict__ R = wideSystem_.source().data();
-    tensor2D* __restrict__ band[5];
-    for (label o = -2; o <= 2; ++o)
-    {
-        band[o + 2] = wideSystem_.band(o).data();
-    }
-    auto row = [&](const label i, auto endsTag)
+    const label N = column_.nCells();
+    const scalar* __restrict__ m0WP = m0W_.cdata();
+    const scalar* __restrict__ q0WP = q0W_.cdata();
+    const FixedList<vector2D, 4>* __restrict__ mWP = mW_.cdata();
+    const FixedList<vector2D, 4>* __restrict__ qWP = qW_.cdata();
+    auto row = [&](auto endsTag)
     {
         constexpr bool ends = decltype(endsTag)::value;
-        const scalar c = dtDx[i];
+        const scalar c = dtDx_[i];
         const bool lower = !ends || i >= 1, upper = !ends || i + 1 < N;
 
-        vector2D Ri(aP[i], thetaTilde[i]);
+        vector2D Ri(a[i], thetaTilde[i]);
         if (lower) Ri += c*vector2D(m0WP[i], q0WP[i]);
         if (upper) Ri -= c*vector2D(m0WP[i + 1], q0WP[i + 1]);
-        R[i] = Ri;
+        wideSystem_.source()[i] = Ri;
 
         for (label o = -2; o <= 2; ++o)
         {
@@ -535,21 +546,16 @@ void Foam::mppic1D::gridSystem::assembleFiltered
                     B += c*tensor2D(m.x(), m.y(), q.x(), q.y());
                 }
             }
-            band[o + 2][i] = B;
+            wideSystem_.band(o)[i] = B;
         }
     };
-    const label interiorEnd = max(N - 2, label(2));
-    for (label i = 0; i < min(label(2), N); ++i)
+    if (i >= 2 && i < N - 2)
     {
-        row(i, yes());
+        row(std::false_type());
     }
-    for (label i = 2; i < interiorEnd; ++i)
+    else
     {
-        row(i, no());
-    }
-    for (label i = interiorEnd; i < N; ++i)
-    {
-        row(i, yes());
+        row(std::true_type());
     }
 }
 
@@ -963,7 +969,21 @@ void Foam::mppic1D::gridSystem::solve
         assemble(dt, gas, cloud, sums, interpolation);
         if (filtered_)
         {
-            wideSystem_.solve(X_);
+            if (gas.ends().open())
+            {
+                wideSystem_.solve(X_);
+            }
+            else
+            {
+                wideSystem_.solve
+                (
+                    X_,
+                    [&](const label i)
+                    {
+                        filteredRow(i, a, sums.thetaTilde);
+                    }
+                );
+            }
             residual_ = wideSystem_.relativeResidual(X_);
         }
         else

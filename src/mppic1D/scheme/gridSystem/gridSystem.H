@@ -205,8 +205,8 @@ class gridSystem
             const stressInterpolation& interpolation
         );
 
-        //- The filtered stress coupling's face fluxes and its block
-        //  pentadiagonal rows, from the stress-free face coefficients
+        //- The filtered stress coupling's face fluxes, from the
+        //  stress-free face coefficients (its rows: filteredRow)
         void assembleFiltered
         (
             const scalar dt,
@@ -214,6 +214,17 @@ class gridSystem
             const parcelCloud& cloud,
             const parcelSums& sums,
             const stressInterpolation& interpolation
+        );
+
+        //- Row i of the filtered coupling's system into wideSystem_,
+        //  from assembleFiltered's face fluxes; a: the gas's a^n,
+        //  thetaTilde: the parcel sums' (inlined: in the solve's loop a
+        //  call would spill the elimination's blocks around it)
+        __attribute__((always_inline)) inline void filteredRow
+        (
+            const label i,
+            const scalarField& a,
+            const scalarField& thetaTilde
         );
 
         //- The rows of the end cells for the open ends, into the
