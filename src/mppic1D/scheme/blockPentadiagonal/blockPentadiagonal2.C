@@ -40,6 +40,7 @@ void Foam::mppic1D::blockPentadiagonal2::resize(const label n)
     }
     source_.setSize(n, Zero);
     y_.setSize(n);
+    rowResidual_.setSize(n, Zero);
 }
 
 
@@ -48,42 +49,22 @@ Foam::scalar Foam::mppic1D::blockPentadiagonal2::relativeResidual
     const Field<vector2D>& x
 ) const
 {
-    const label n = source_.size();
-    const label bw = bandwidth;
-    const tensor2D* __restrict__ A[2*bandwidth + 1];
-    for (label b = 0; b <= 2*bw; ++b)
-    {
-        A[b] = band_[b].cdata();
-    }
-    const vector2D* __restrict__ X = x.cdata();
-    auto rowResidual = [&](const label i)
-    {
-        // (the rows away from the ends without the tests of the column;
-        // the blocks in pairs of doubles, block2)
-        using namespace block2;
-        lanes Ax = splat(0);
-        if (i >= bw && i < n - bw)
-        {
-            for (label o = -bw; o <= bw; ++o)
-            {
-                Ax = Ax + dot(load(A[o + bw][i]), load(X[i + o]));
-            }
-        }
-        else
-        {
-            for (label o = -bw; o <= bw; ++o)
-            {
-                if (i + o >= 0 && i + o < n)
-                {
-                    Ax = Ax + dot(load(A[o + bw][i]), load(X[i + o]));
-                }
-            }
-        }
-        vector2D r;
-        store(load(source_[i]) - Ax, r);
-        return r;
-    };
-    return blockRelativeResidual(source_, rowResidual);
+    const vector2D* X = x.cdata();
+    return blockRelativeResidual
+    (
+        source_,
+        [&](const label i) { return rowResidual(i, X); }
+    );
+}
+
+
+Foam::scalar Foam::mppic1D::blockPentadiagonal2::residual() const
+{
+    return blockRelativeResidual
+    (
+        source_,
+        [&](const label i) { return rowResidual_[i]; }
+    );
 }
 
 

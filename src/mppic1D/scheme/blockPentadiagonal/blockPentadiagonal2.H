@@ -73,6 +73,15 @@ private:
         Field<tensor2D> work_[bandwidth];
         Field<vector2D> y_;
 
+        //- R - A x per row of the last solve
+        Field<vector2D> rowResidual_;
+
+
+    // Private Member Functions
+
+        //- R_i - (A x)_i for the solution X
+        inline vector2D rowResidual(const label i, const vector2D* X) const;
+
 
 public:
 
@@ -92,7 +101,8 @@ public:
 
         Field<vector2D>& source() { return source_; }
 
-        //- Solve; the system's blocks and source are left intact
+        //- Solve; the system's blocks and source are left intact, and
+        //  R - A x of each row is kept (residual)
         void solve(Field<vector2D>& x)
         {
             solve(x, [](const label) {});
@@ -102,13 +112,18 @@ public:
         //  formRow(i) stores row i's blocks (band) and source, once per
         //  row, in order, a few rows ahead of the elimination. Forming a
         //  row is independent work that fills the elimination's chain
-        //  of dependent operations (a 2x2 inverse and two products a row)
+        //  of dependent operations (a 2x2 inverse and two products a
+        //  row), as each row's residual fills the back substitution's
         template<class FormRow>
         inline void solve(Field<vector2D>& x, const FormRow& formRow);
 
         //- Relative residual: each component's max |R - A x| over the
         //  max |R| of that component (the two unknowns differ in units)
         scalar relativeResidual(const Field<vector2D>& x) const;
+
+        //- relativeResidual of the last solve's solution (the same
+        //  value, from the rows' residuals the solve kept)
+        scalar residual() const;
 };
 
 

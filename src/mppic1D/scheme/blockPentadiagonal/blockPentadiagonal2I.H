@@ -127,6 +127,9 @@ inline void Foam::mppic1D::blockPentadiagonal2::solve
         x1 = load(y[n - 2]) - dot(load(U1[n - 2]), x2);
         store(x1, x[n - 2]);
     }
+    // Row j + 2's residual once x_j is known (its last unknown)
+    const vector2D* X = x.cdata();
+    vector2D* __restrict__ r = rowResidual_.data();
     for (label j = n - 3; j >= 0; --j)
     {
         const lanes xj =
@@ -134,7 +137,47 @@ inline void Foam::mppic1D::blockPentadiagonal2::solve
         store(xj, x[j]);
         x2 = x1;
         x1 = xj;
+        r[j + 2] = rowResidual(j + 2, X);
     }
+    for (label i = min(n, label(2)) - 1; i >= 0; --i)
+    {
+        r[i] = rowResidual(i, X);
+    }
+}
+
+
+inline Foam::vector2D Foam::mppic1D::blockPentadiagonal2::rowResidual
+(
+    const label i,
+    const vector2D* X
+) const
+{
+    // (the rows away from the ends without the tests of the column; the
+    // blocks in pairs of doubles, block2)
+    using namespace block2;
+    const label n = source_.size();
+    const label bw = bandwidth;
+    lanes Ax = splat(0);
+    if (i >= bw && i < n - bw)
+    {
+        for (label o = -bw; o <= bw; ++o)
+        {
+            Ax = Ax + dot(load(band_[o + bw][i]), load(X[i + o]));
+        }
+    }
+    else
+    {
+        for (label o = -bw; o <= bw; ++o)
+        {
+            if (i + o >= 0 && i + o < n)
+            {
+                Ax = Ax + dot(load(band_[o + bw][i]), load(X[i + o]));
+            }
+        }
+    }
+    vector2D res;
+    store(load(source_[i]) - Ax, res);
+    return res;
 }
 
 

@@ -984,7 +984,7 @@ void Foam::mppic1D::gridSystem::solve
                     }
                 );
             }
-            residual_ = wideSystem_.relativeResidual(X_);
+            residual_ = wideSystem_.residual();
         }
         else
         {
