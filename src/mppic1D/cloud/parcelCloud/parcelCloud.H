@@ -256,6 +256,10 @@ private:
             //  of v^n (fusedParcelKernel::inputs)
             scalarField dragBv_, dragA_;
 
+            //- formWeightSums' count of wanted segments up to each (work
+            //  space kept across steps: none allocated a step)
+            mutable labelList wantedSegments_;
+
             //- Chunks the fused pass moved, and those it moved in one loop
             //  (fusedParcelKernel::moveInLanes): how well sorted the
             //  parcels are

@@ -657,7 +657,9 @@ void Foam::mppic1D::parcelCloud::formWeightSums
     // segments 1 .. N-1; the half segments take no shares)
     startWeightSums(sums);
     const label N = column_.nCells();
-    labelList wanted(N + 1, Zero);
+    labelList& wanted = wantedSegments_;
+    wanted.setSize(N + 1);
+    wanted[0] = 0;
     for (label k = 1; k <= N; ++k)
     {
         const bool w =
