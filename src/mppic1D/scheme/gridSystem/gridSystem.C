@@ -824,12 +824,19 @@ void Foam::mppic1D::gridSystem::backSubstitute
     // k-1, k, k+1 over theta*
     if (filtered_)
     {
+        // (a loop the compiler vectorises, through local pointers; every
+        // divisor positive)
         scalarField& aS = stressAcc_;
         aS = 0;
-        for (label j = 1; j < N; ++j)
         {
-            aS[j] =
-               -(tauTilde_[j] - tauTilde_[j - 1])/h[j]*invThetaStar_[j]/rhoS;
+            const scalar* __restrict__ tT = tauTilde_.cdata();
+            const scalar* __restrict__ hP = h.cdata();
+            const scalar* __restrict__ invP = invThetaStar_.cdata();
+            scalar* __restrict__ aSP = aS.data();
+            for (label j = 1; j < N; ++j)
+            {
+                aSP[j] = -(tT[j] - tT[j - 1])/hP[j]*invP[j]/rhoS;
+            }
         }
         interpolation.addStressForce(N, aS, theta, response_, forcing);
     }
