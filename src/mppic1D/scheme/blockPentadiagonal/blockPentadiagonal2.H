@@ -26,6 +26,7 @@ Description
     flux derivatives and dominate.
 
 SourceFiles
+    blockPentadiagonal2I.H
     blockPentadiagonal2.C
 
 \*---------------------------------------------------------------------------*/
@@ -72,6 +73,15 @@ private:
         Field<tensor2D> work_[bandwidth];
         Field<vector2D> y_;
 
+        //- R - A x per row of the last solve
+        Field<vector2D> rowResidual_;
+
+
+    // Private Member Functions
+
+        //- R_i - (A x)_i for the solution X
+        inline vector2D rowResidual(const label i, const vector2D* X) const;
+
 
 public:
 
@@ -91,12 +101,29 @@ public:
 
         Field<vector2D>& source() { return source_; }
 
-        //- Solve; the system's blocks and source are left intact
-        void solve(Field<vector2D>& x);
+        //- Solve; the system's blocks and source are left intact, and
+        //  R - A x of each row is kept (residual)
+        void solve(Field<vector2D>& x)
+        {
+            solve(x, [](const label) {});
+        }
+
+        //- Solve with the rows formed as the elimination reaches them:
+        //  formRow(i) stores row i's blocks (band) and source, once per
+        //  row, in order, a few rows ahead of the elimination. Forming a
+        //  row is independent work that fills the elimination's chain
+        //  of dependent operations (a 2x2 inverse and two products a
+        //  row), as each row's residual fills the back substitution's
+        template<class FormRow>
+        inline void solve(Field<vector2D>& x, const FormRow& formRow);
 
         //- Relative residual: each component's max |R - A x| over the
         //  max |R| of that component (the two unknowns differ in units)
         scalar relativeResidual(const Field<vector2D>& x) const;
+
+        //- relativeResidual of the last solve's solution (the same
+        //  value, from the rows' residuals the solve kept)
+        scalar residual() const;
 };
 
 
@@ -104,6 +131,10 @@ public:
 
 } // End namespace mppic1D
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "blockPentadiagonal2I.H"
 
 #endif
 
