@@ -185,14 +185,14 @@ void Foam::mppic1D::parcelCloud::draggedMove
         interp ? forcing.accLo.cdata() : nullptr,
         interp ? forcing.accHi.cdata() : nullptr,
         forcing.uGas.cdata(), dt, restitution_, drag_->active(),
-        formD ? &law : nullptr
+        formD ? &law : nullptr, formD ? 0 : law.volumeNumber
     };
 
     // The D of draggedSums: kept, or formed again of the radii as stored
     // (those of the species, or the one all parcels share)
     const scalar* D = formD ? nullptr : parcelD_.cdata();
     float r[chunkSize];
-    const bool radii = formD && !law.oneRadius;
+    const bool radii = (formD && !law.oneRadius) || in.volumeNumber > 0;
     if (formD && law.oneRadius)
     {
         parcels_.radii(0, 1, r);
@@ -227,9 +227,11 @@ void Foam::mppic1D::parcelCloud::draggedMove
             locateKept(kernel, m, x + p0, v + p0, dt, seg, w);
         }
         // The volumes of a chunk that differ (null: one), for a chunk in
-        // one segment that the kernel sums for theta^{n+1}
+        // one segment that the kernel sums for theta^{n+1} (with
+        // in.volumeNumber: formed there, here only where it does not sum)
         bool same = oneVolume;
-        if (!oneVolume)
+        const bool formVolumes = !oneVolume && in.volumeNumber == 0;
+        if (formVolumes)
         {
             parcelVolumes(p0, m, vol);
             same = sameVolume(m, vol);
@@ -247,6 +249,11 @@ void Foam::mppic1D::parcelCloud::draggedMove
         // theta^{n+1} [23] for the next step: the kernel's lanes, or from
         // the segments and weights of x^{n+1} (the range known: thetaRunSum
         // need not scan the chunk; thetaRunSum::add's choice)
+        if (!oneVolume && !formVolumes && summed != 2)
+        {
+            parcelVolumes(p0, m, vol);
+            same = sameVolume(m, vol);
+        }
         if (summed == 1)
         {
             thetaNew.addSegmentLanes

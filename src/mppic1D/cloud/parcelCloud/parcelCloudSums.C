@@ -55,12 +55,22 @@ Foam::mppic1D::parcelCloud::kernelDrag
 ) const
 {
     const bool drag = drag_->active();
+    const dragLaw law =
+        drag ? drag_->law() : dragLaw{false, 0, false, nullptr, nullptr, 0};
+
+    // The volumes of radii per parcel and one nParticle (those of
+    // parcelVolumes' kernel) formed by the kernels where D_s per parcel
+    // reads the radii anyway
+    const bool radiusVolumes =
+        law.perRadius && parcels_.radiusPerParcel()
+     && !parcels_.numberPerParcel() && speciesVolume_.size() == 1
+     && parcels_.size() > 0;
     return
     {
-        drag ? drag_->law() : dragLaw{false, 0, false, nullptr, nullptr, 0},
-        drag, gas.rhoGPadded().cdata(), gas.uFace().cdata(), dt,
+        law, drag, gas.rhoGPadded().cdata(), gas.uFace().cdata(), dt,
         interpolatedEps_,
-        species_.size() == 1 && !parcels_.radiusPerParcel()
+        species_.size() == 1 && !parcels_.radiusPerParcel(),
+        radiusVolumes ? parcels_.nParticle(0) : 0
     };
 }
 
@@ -354,6 +364,12 @@ void Foam::mppic1D::parcelCloud::kernelSums
     const simdKernels::weightInputs weighted{weights, beta};
     const fusedParcelKernel kernel(column_);
 
+    // The one radius of all parcels written into r once
+    if (in.oneRadius)
+    {
+        parcels_.radii(0, chunkSize, r);
+    }
+
     // Whether none of the x~ [24] of parcels p .. p + mm - 1 lies in a
     // wanted segment: the range of their segments, as the sums locate
     // them (simdKernels::segmentRange)
@@ -368,7 +384,8 @@ void Foam::mppic1D::parcelCloud::kernelSums
     // blocks)
     auto sumParcels = [&](const label p, const label mm)
     {
-        if (!oneVolume)
+        // (with in.volumeNumber: formed by the kernel)
+        if (!oneVolume && in.volumeNumber == 0)
         {
             parcelVolumes(p, mm, vol);
         }
@@ -376,7 +393,8 @@ void Foam::mppic1D::parcelCloud::kernelSums
         label kMin, kMax;
         kernels.dragSums
         (
-            kernel.uniform(), mm, x + p, v + p, parcels_.radii(p, mm, r),
+            kernel.uniform(), mm, x + p, v + p,
+            in.oneRadius ? r : parcels_.radii(p, mm, r),
             vol, oneVolume, in, weighted, seg, w,
             keptD ? keptD + p : chunkD, kMin, kMax, t, lanes
         );
@@ -593,7 +611,7 @@ void Foam::mppic1D::parcelCloud::locateKept
     const simdKernels::dragInputs locate
     {
         dragLaw{false, 0, false, nullptr, nullptr, 0}, false, nullptr,
-        nullptr, dt, false, false
+        nullptr, dt, false, false, 0
     };
     simdKernels::active().provisional
     (

@@ -87,6 +87,12 @@ struct simdKernels
 
         //- Whether the m parcels share one radius (D_s then formed once)
         bool oneRadius;
+
+        //- With D_s per parcel and one nParticle, that nParticle: the
+        //  kernels form the parcel volumes of the radii where they use
+        //  them (parcelArrays::volumeOf; no volumes pass); 0: volumes
+        //  given
+        scalar volumeNumber;
     };
 
     //- The sums of stressInterpolation conservative (doc/scheme.md
@@ -121,6 +127,10 @@ struct simdKernels
         //  weight of x~, dragSums' operations in their order); null: D
         //  given
         const dragInputs* law;
+
+        //- dragInputs::volumeNumber: the volumes of a chunk in one
+        //  interior segment formed of the radii (vol not read); 0: vol
+        scalar volumeNumber;
     };
 
     //- Name of the path (MPPIC_SIMD) and scalars a register
@@ -195,7 +205,8 @@ struct simdKernels
     //  (summed 1: thetaRunSum::addSegmentLanes' lanes of one volume,
     //  theta[0 .. 2]; 2: with the volumes vol that differ (null: one),
     //  thetaRunSum::addVolumeLanes' of one segment, theta[0 .. 1]; kNew
-    //  and wNew not formed); otherwise summed 0
+    //  and wNew not formed; with draggedMove::volumeNumber the volumes
+    //  of the radii, summed 1 where the radii are one); otherwise summed 0
     void (*moveDragged)
     (
         const column&, const label m, scalar* x, scalar* v, const label* k,
@@ -213,11 +224,13 @@ struct simdKernels
     //  vol D b v) and theta(x~)'s [40] (1 - w) vol and w vol, and where
     //  the weights are asked for vol lo, vol hi, vol b lo and vol b hi
     //  (parcelForcing::faceWeights of w); otherwise the segment k and
-    //  weight w of each x~ and the terms but vol into t
+    //  weight w of each x~ and the terms but vol into t. With
+    //  dragInputs::volumeNumber vol is not read: the volumes formed, and
+    //  into vol where the terms go into t
     void (*dragSums)
     (
         const column&, const label m, const scalar* x, const scalar* v,
-        const float* r, const scalar* vol, const bool oneVolume,
+        const float* r, scalar* vol, const bool oneVolume,
         const dragInputs&, const weightInputs&, label* k,
         scalar* w, scalar* D, label& kMin, label& kMax,
         scalar t[nWeightedTerms - 1][fusedParcelKernel::maxChunk],

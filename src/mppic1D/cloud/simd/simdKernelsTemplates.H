@@ -731,6 +731,21 @@ mppic1D_lane void segmentRange
 }
 
 
+// parcelArrays::volumeOf(N, r) = N (4/3 pi) r r r of radii r (V: a
+// scalar or a register of them), the first product nK = N (4/3 pi)
+// formed once (volumeFactor): the same operations in their order
+mppic1D_lane scalar volumeFactor(const scalar N)
+{
+    return N*(4.0/3.0*M_PI);
+}
+
+template<class V>
+mppic1D_lane V radiusVolume(const V& nK, const V& r)
+{
+    return nK*r*r*r;
+}
+
+
 // The table entry t[k] of a parcel in segment k, k in kMin .. kMin + 2: in
 // a chunk of a few segments (the parcels are sorted) selected from the
 // entries t0, t1, t2 of kMin, kMin + 1, kMin + 2 (vectorised, no gather);
@@ -1161,10 +1176,11 @@ struct segmentSums
 // (moveDraggedLoop's operations) in one loop of lanes (lane l: parcels
 // j = l mod 8), which sums theta^{n+1} on the guess that every x^{n+1}
 // lies in segment k0 too (w = s - (k0 - 1)): in lanes a the weights, as
-// thetaSegments (one volume), or (Volumes: volumes vol) in a and b
-// (1 - w) vol and w vol, as thetaVolumes; the guess held where the range
-// of s at x^{n+1} lies in the segment. The largest |v^{n+1}| too
-template<bool Volumes>
+// thetaSegments (one volume), or (Volumes: volumes vol, or with Radii those
+// of the radii r, radiusVolume of nK) in a and b (1 - w) vol and w vol, as
+// thetaVolumes; the guess held where the range of s at x^{n+1} lies in the
+// segment. The largest |v^{n+1}| too
+template<bool Volumes, bool Radii = false>
 mppic1D_lane void moveOneSegment
 (
     const label m,
@@ -1172,6 +1188,8 @@ mppic1D_lane void moveOneSegment
     scalar* __restrict__ v,
     const scalar* __restrict__ D,
     const scalar* __restrict__ vol,
+    const float* __restrict__ r,
+    const scalar nK,
     const label k0,
     const simdKernels::column& col,
     const simdKernels::draggedMove& in,
@@ -1194,6 +1212,11 @@ mppic1D_lane void moveOneSegment
     prefetchNext(D, 0, m);
     prefetchNext(x, 0, m);
     prefetchNext(v, 0, m);
+    if (Radii)
+    {
+        prefetchNext(r, 0, m);
+    }
+    const R nKv = b(nK);
     for (int h = 0; h < 8; h += W)
     {
         R sa = zero, sb = zero;
@@ -1215,7 +1238,10 @@ mppic1D_lane void moveOneSegment
             const R w = interiorWeight(s, km1);
             if (Volumes)
             {
-                const R vl = M::load(vol + j);
+                const R vl =
+                    Radii
+                  ? radiusVolume(nKv, simd::loadFloats<W>(r + j))
+                  : M::load(vol + j);
                 sa = sa + (one - w)*vl;
                 sb = sb + w*vl;
             }
@@ -1249,8 +1275,9 @@ mppic1D_lane void moveOneSegment
         const scalar wj = interiorWeight(sj, scalar(k0 - 1));
         if (Volumes)
         {
-            ss.a[l] += (1 - wj)*vol[j];
-            ss.b[l] += wj*vol[j];
+            const scalar vl = Radii ? radiusVolume(nK, scalar(r[j])) : vol[j];
+            ss.a[l] += (1 - wj)*vl;
+            ss.b[l] += wj*vl;
         }
         else
         {
@@ -1295,14 +1322,31 @@ void moveDragged
     const label N = col.N;
     if (!k && kOne >= 1 && kOne <= N - 1)
     {
+        // The volumes of the radii: one where the radii are (sameRadius)
+        const bool radii = in.volumeNumber > 0 && !sameRadius(m, r);
+        const bool volumes = radii || (in.volumeNumber == 0 && vol);
+        const scalar nK = volumeFactor(in.volumeNumber);
         segmentSums ss;
-        if (vol)
+        if (radii)
         {
-            moveOneSegment<true>(m, x, v, D, vol, kOne, col, in, vMax, ss);
+            moveOneSegment<true, true>
+            (
+                m, x, v, D, vol, r, nK, kOne, col, in, vMax, ss
+            );
+        }
+        else if (volumes)
+        {
+            moveOneSegment<true>
+            (
+                m, x, v, D, vol, r, nK, kOne, col, in, vMax, ss
+            );
         }
         else
         {
-            moveOneSegment<false>(m, x, v, D, vol, kOne, col, in, vMax, ss);
+            moveOneSegment<false>
+            (
+                m, x, v, D, vol, r, nK, kOne, col, in, vMax, ss
+            );
         }
         kNewRange[0] = uniformSegment(ss.sMin, N);
         kNewRange[1] = uniformSegment(ss.sMax, N);
@@ -1311,10 +1355,10 @@ void moveDragged
             for (label l = 0; l < 8; ++l)
             {
                 theta[0][l] = ss.a[l];
-                theta[1][l] = vol ? ss.b[l] : 0;
+                theta[1][l] = volumes ? ss.b[l] : 0;
                 theta[2][l] = 0;
             }
-            summed = vol ? 2 : 1;
+            summed = volumes ? 2 : 1;
         }
         else
         {
@@ -1487,6 +1531,9 @@ struct laneLaw
 {
     scalar lo, hi, xc0, rdx, dt, kk0, km1;
     scalar c, Ds0, vol0;
+
+    // volumeFactor of dragInputs::volumeNumber (the volumes of the radii)
+    scalar nK;
     scalar f10, f11, f12;
     bool hasF1;
     scalar cRe, f20, f21, f22, r0, r1, r2, g0, g1;
@@ -1659,14 +1706,16 @@ mppic1D_lane laneParcels<Wr> laneFront
 
 
 // D (kept) and the six terms t of the sums of laneParcels p at j (lawD,
-// sumTerms), with Weights the four of the weights after them
-template<int Wr, bool Reynolds, bool OneVolume, bool Weights>
+// sumTerms), with Weights the four of the weights after them; the volume
+// vol[j] (Volumes 0), c.vol0 (1) or that of the radius r[j] (2)
+template<int Wr, bool Reynolds, int Volumes, bool Weights>
 mppic1D_lane void laneBack
 (
     const laneLaw& c,
     const label j,
     const laneParcels<Wr>& p,
     const scalar* __restrict__ vol,
+    const float* __restrict__ r,
     scalar* __restrict__ D,
     simd::lanesOf<Wr, 1> t[simdKernels::nWeightedTerms]
 )
@@ -1678,7 +1727,19 @@ mppic1D_lane void laneBack
     simd::memoryOf<Wr, 1>::store(D + j, Dv);
 
     // The terms (sumTerms: dragLaw::faceTerms, theta(x~)'s)
-    const R vl = OneVolume ? b(c.vol0) : simd::memoryOf<Wr, 1>::load(vol + j);
+    R vl;
+    if (Volumes == 1)
+    {
+        vl = b(c.vol0);
+    }
+    else if (Volumes == 2)
+    {
+        vl = radiusVolume(b(c.nK), simd::loadFloats<Wr>(r + j));
+    }
+    else
+    {
+        vl = simd::memoryOf<Wr, 1>::load(vol + j);
+    }
     t[0] = vl;
     sumTerms
     (
@@ -1732,7 +1793,7 @@ mppic1D_lane void addLaneTerms
 // else overlaps best
 template
 <
-    bool Span, bool PerRadius, bool Reynolds, bool InterpEps, bool OneVolume,
+    bool Span, bool PerRadius, bool Reynolds, bool InterpEps, int Volumes,
     bool Weights
 >
 mppic1D_lane void laneSumsLoop
@@ -1856,7 +1917,10 @@ mppic1D_lane void laneSumsLoop
             const laneParcels<W> pNext =
                 j8 + 8 < m8 ? front(j8 + 8 + h) : p;
             R t[simdKernels::nWeightedTerms];
-            laneBack<W, Reynolds, OneVolume, Weights>(c, j8 + h, p, vol, D, t);
+            laneBack<W, Reynolds, Volumes, Weights>
+            (
+                c, j8 + h, p, vol, r, D, t
+            );
             addLaneTerms<W, Span, NT>(t, p.upper, a0, a1);
             p = pNext;
         }
@@ -1897,7 +1961,7 @@ mppic1D_lane void laneSumsLoop
             p.Re23.a = dragLaw::twoThirdsPower(p.Re.a);
         }
         S1 t[simdKernels::nWeightedTerms];
-        laneBack<1, Reynolds, OneVolume, Weights>(c, j, p, vol, D, t);
+        laneBack<1, Reynolds, Volumes, Weights>(c, j, p, vol, r, D, t);
         addLaneTerms<1, Span, NT>(t, p.upper, a0, a1);
         for (int i = 0; i < NT; ++i)
         {
@@ -1996,7 +2060,8 @@ void laneDragSums
     c.km1 = scalar(kMin - 1);
     c.c = law.c;
     c.Ds0 = law.perRadius ? dragLaw::stokesRate(law.c, r[0]) : law.c;
-    c.vol0 = vol[0];
+    c.vol0 = oneVolume ? vol[0] : 0;
+    c.nK = volumeFactor(in.volumeNumber);
 
     // The factors of cells kMin .. kMin + 2 (padded: N + 2 of them), 1
     // without f1, as lawLoop selects them
@@ -2028,25 +2093,32 @@ void laneDragSums
     c.beta = weights.beta;
 
     const bool span = kMax > kMin;
-    #define callLaneSumsWeights(Span, PerRadius, Re, Interp, OneVolume)      \
+    #define callLaneSumsWeights(Span, PerRadius, Re, Interp, Volumes)        \
         if (weights.sum)                                                     \
         {                                                                    \
-            laneSumsLoop<Span, PerRadius, Re, Interp, OneVolume, true>       \
+            laneSumsLoop<Span, PerRadius, Re, Interp, Volumes, true>         \
             (c, m, S, x, v, r, vol, D, lanes);                               \
         }                                                                    \
         else                                                                 \
         {                                                                    \
-            laneSumsLoop<Span, PerRadius, Re, Interp, OneVolume, false>      \
+            laneSumsLoop<Span, PerRadius, Re, Interp, Volumes, false>        \
             (c, m, S, x, v, r, vol, D, lanes);                               \
         }
     #define callLaneSums(Span, PerRadius, Re, Interp)                        \
         if (oneVolume)                                                       \
         {                                                                    \
-            callLaneSumsWeights(Span, PerRadius, Re, Interp, true)           \
+            callLaneSumsWeights(Span, PerRadius, Re, Interp, 1)              \
+        }                                                                    \
+        else if (PerRadius && in.volumeNumber > 0)                           \
+        {                                                                    \
+            callLaneSumsWeights                                              \
+            (                                                                \
+                Span, PerRadius, Re, Interp, (PerRadius ? 2 : 0)             \
+            )                                                                \
         }                                                                    \
         else                                                                 \
         {                                                                    \
-            callLaneSumsWeights(Span, PerRadius, Re, Interp, false)          \
+            callLaneSumsWeights(Span, PerRadius, Re, Interp, 0)              \
         }
     #define callLaneSumsSpan(PerRadius, Re)                                  \
         if (span && in.interpolateEps)                                       \
@@ -2072,13 +2144,26 @@ void laneDragSums
 }
 
 
+void volumes
+(
+    const label m,
+    const scalar* __restrict__ nP,
+    const scalar n0,
+    const float* __restrict__ r,
+    scalar* __restrict__ vol
+);
+
+
 // The sums of the drag per parcel (parcelCloud::draggedSums): without the
 // Re term, for a chunk whose x~ lie in segments kMin, kMin + 1 (nearly
 // every chunk of sorted parcels) D of the drag law and the sums in
-// registers (laneDragSums); otherwise x~ located (locateProvisional), D as
-// provisional forms it and the terms of the sums per parcel (sumTerms: the
-// face sums [A1]-[A6], theta(x~)'s [40]), for a chunk in segments kMin,
-// kMin + 1 per segment lanes of vol, of the terms, one segment a loop
+// registers (laneDragSums; with dragInputs::volumeNumber and D_s per parcel
+// the volumes of the radii formed there, where r is read for D_s);
+// otherwise x~ located (locateProvisional), D as provisional forms it and
+// the terms of the sums per parcel (sumTerms: the face sums [A1]-[A6],
+// theta(x~)'s [40]; the volumes of the radii first formed into vol), for a
+// chunk in segments kMin, kMin + 1 per segment lanes of vol, of the
+// terms, one segment a loop
 void dragSums
 (
     const simdKernels::column& col,
@@ -2086,7 +2171,7 @@ void dragSums
     const scalar* __restrict__ x,
     const scalar* __restrict__ v,
     const float* __restrict__ r,
-    const scalar* __restrict__ vol,
+    scalar* __restrict__ vol,
     const bool oneVolume,
     const simdKernels::dragInputs& in,
     const simdKernels::weightInputs& weights,
@@ -2101,11 +2186,12 @@ void dragSums
 {
     // Drag and x~ in two neighbouring segments (nearly every chunk of
     // sorted parcels): the sums in registers
+    const bool perRadius = in.law.perRadius && !in.oneRadius;
     if (in.drag)
     {
         scalar S[fusedParcelKernel::maxChunk];
         provisionalRange<true>(col, m, x, v, in.dt, kMin, kMax, S);
-        if (kMax - kMin <= 1)
+        if (kMax - kMin <= 1 && (perRadius || in.volumeNumber == 0))
         {
             laneDragSums
             (
@@ -2116,6 +2202,10 @@ void dragSums
         }
     }
 
+    if (in.volumeNumber > 0)
+    {
+        volumes(m, nullptr, in.volumeNumber, r, vol);
+    }
     locateProvisional(col, m, x, v, r, in, k, w, D);
     segmentRange(m, k, kMin, kMax);
     const bool few = kMax - kMin <= 1;

@@ -563,30 +563,49 @@ inline scalar laneTotal(const scalar* l)
 }
 
 
-//- Whether the m volumes are one (equal bits; integer or-reductions of
-//  eight at a time, which stop at the first eight that differ: volumes
-//  per parcel differ from the second parcel on)
-inline bool sameVolume(const label m, const scalar* __restrict__ vol)
+//- Whether the m values a are one (equal bits, U the unsigned integers of
+//  their size; integer or-reductions of eight at a time, which stop at
+//  the first eight that differ)
+template<class T, class U>
+inline bool sameBits(const label m, const T* __restrict__ a)
 {
-    uint64_t v0, differ = 0;
-    std::memcpy(&v0, vol, sizeof(v0));
+    U a0, differ = 0;
+    std::memcpy(&a0, a, sizeof(a0));
     label j = 0;
     for (; j + 8 <= m && differ == 0; j += 8)
     {
         for (label l = 0; l < 8; ++l)
         {
-            uint64_t vj;
-            std::memcpy(&vj, vol + j + l, sizeof(vj));
-            differ |= vj ^ v0;
+            U aj;
+            std::memcpy(&aj, a + j + l, sizeof(aj));
+            differ |= aj ^ a0;
         }
     }
     for (; j < m && differ == 0; ++j)
     {
-        uint64_t vj;
-        std::memcpy(&vj, vol + j, sizeof(vj));
-        differ |= vj ^ v0;
+        U aj;
+        std::memcpy(&aj, a + j, sizeof(aj));
+        differ |= aj ^ a0;
     }
     return differ == 0;
+}
+
+
+//- Whether the m volumes are one (sameBits: volumes per parcel differ
+//  from the second parcel on)
+inline bool sameVolume(const label m, const scalar* __restrict__ vol)
+{
+    return sameBits<scalar, uint64_t>(m, vol);
+}
+
+
+//- Whether the m radii are one: then so are the volumes of one nParticle
+//  (volumeOf is strictly increasing in r, and radii that differ, by a
+//  float's 6e-8 at least, give volumes apart by far more than a double's
+//  round-off)
+inline bool sameRadius(const label m, const float* __restrict__ r)
+{
+    return sameBits<float, uint32_t>(m, r);
 }
 
 } // End namespace mppic1D
