@@ -37,6 +37,9 @@ Description
 #include "label.H"
 #include <cstdint>
 #include <cstring>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -321,6 +324,38 @@ mppic1D_lane lanesOf<1, 1> roundedToFloat<1>(const lanesOf<1, 1>& x)
 {
     return {scalar(float(x.a))};
 }
+
+
+#if defined(__x86_64__)
+// Eight floats to scalars on avx512 (the only path of eight-scalar
+// registers) in one instruction, vcvtps2pd: GCC 12 lowers
+// __builtin_convertvector of eight floats into the two halves' and their
+// insertion, four instructions on the chain of D_s (the same bits: the
+// widening is exact). Masked forms of all lanes: the unmasked intrinsics
+// of GCC 12 warn of their undefined source
+#define mppic1D_laneAvx512 \
+    __attribute__((always_inline, target("avx512f"))) inline
+
+template<>
+mppic1D_laneAvx512 lanesOf<8, 1> loadFloats<8>(const float* __restrict__ p)
+{
+    return {_mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(p))};
+}
+
+template<>
+mppic1D_laneAvx512 lanesOf<8, 1> roundedToFloat<8>(const lanesOf<8, 1>& x)
+{
+    return
+    {
+        _mm512_maskz_cvtps_pd
+        (
+            0xFF, _mm512_mask_cvtpd_ps(_mm256_setzero_ps(), 0xFF, x.a)
+        )
+    };
+}
+
+#undef mppic1D_laneAvx512
+#endif
 
 
 //- Eight labels (segments) as scalars
