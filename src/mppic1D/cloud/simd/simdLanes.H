@@ -327,23 +327,48 @@ mppic1D_lane lanesOf<1, 1> roundedToFloat<1>(const lanesOf<1, 1>& x)
 
 
 #if defined(__x86_64__)
-// Eight floats to scalars on avx512 (the only path of eight-scalar
-// registers) in one instruction, vcvtps2pd: GCC 12 lowers
-// __builtin_convertvector of eight floats into the two halves' and their
-// insertion, four instructions on the chain of D_s (the same bits: the
-// widening is exact). Masked forms of all lanes: the unmasked intrinsics
-// of GCC 12 warn of their undefined source
-#define mppic1D_laneAvx512 \
-    __attribute__((always_inline, target("avx512f"))) inline
+// Four and eight floats to scalars on avx2 and avx512 (the only paths of
+// registers of four and eight scalars) in one instruction, vcvtps2pd:
+// GCC 12 lowers __builtin_convertvector of these floats into the two
+// halves' and their insertion, four or five instructions on the chain of
+// D_s = c/r^2 (the same bits: the widening is exact). The masked forms
+// of all lanes on avx512: GCC 12's unmasked ones warn of their undefined
+// source
+#define mppic1D_laneTarget(isa) \
+    __attribute__((always_inline, target(isa))) inline
 
 template<>
-mppic1D_laneAvx512 lanesOf<8, 1> loadFloats<8>(const float* __restrict__ p)
+mppic1D_laneTarget("avx2") lanesOf<4, 1> loadFloats<4>
+(
+    const float* __restrict__ p
+)
+{
+    return {_mm256_cvtps_pd(_mm_loadu_ps(p))};
+}
+
+template<>
+mppic1D_laneTarget("avx2") lanesOf<4, 1> roundedToFloat<4>
+(
+    const lanesOf<4, 1>& x
+)
+{
+    return {_mm256_cvtps_pd(_mm256_cvtpd_ps(x.a))};
+}
+
+template<>
+mppic1D_laneTarget("avx512f") lanesOf<8, 1> loadFloats<8>
+(
+    const float* __restrict__ p
+)
 {
     return {_mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(p))};
 }
 
 template<>
-mppic1D_laneAvx512 lanesOf<8, 1> roundedToFloat<8>(const lanesOf<8, 1>& x)
+mppic1D_laneTarget("avx512f") lanesOf<8, 1> roundedToFloat<8>
+(
+    const lanesOf<8, 1>& x
+)
 {
     return
     {
@@ -354,7 +379,7 @@ mppic1D_laneAvx512 lanesOf<8, 1> roundedToFloat<8>(const lanesOf<8, 1>& x)
     };
 }
 
-#undef mppic1D_laneAvx512
+#undef mppic1D_laneTarget
 #endif
 
 
