@@ -46,9 +46,31 @@ Description
 void Foam::mppic1D::parcelCloud::sortKeys(labelList& key) const
 {
     key.setSize(parcels_.size());
-    forAll(key, p)
+    if (!column_.uniform())
     {
-        key[p] = sortKey(p);
+        forAll(key, p)
+        {
+            key[p] = sortKey(p);
+        }
+        return;
+    }
+
+    // Uniform column: sortKey's operations (columnMesh::segment) in a loop
+    // without the test of the column in it, which vectorises
+    const label n = parcels_.size();
+    const label N = column_.nCells(), nS = species_.size();
+    const scalar xc0 = column_.xc()[0], rdx = column_.rdx();
+    const scalar* __restrict__ x = parcels_.x().cdata();
+    const speciesIndex* __restrict__ id = parcels_.typeId().cdata();
+    label* __restrict__ k = key.data();
+    for (label p = 0; p < n; ++p)
+    {
+        k[p] =
+            parcelMotion::uniformSegment
+            (
+                parcelMotion::uniformCoordinate(x[p], xc0, rdx), N
+            )*nS
+          + id[p];
     }
 }
 
