@@ -54,7 +54,9 @@ Description
     again (interpolatedLawLoop: lawLoop's operations, none kept); a chunk
     in one interior segment with D kept moves in one loop of lanes that
     sums theta^{n+1} too, where x^{n+1} stays in the segment
-    (moveOneSegment). Those are
+    (moveOneSegment). With radii per parcel and one nParticle, laneSumsLoop
+    and moveOneSegment form the parcel volumes of the radii themselves
+    (radiusVolume; dragInputs::volumeNumber). Those are
     loops that the compiler vectorises: the table entries of a chunk in one or two segments are
     selected from registers, the others read one by one. The operations are those of parcelCloud's two passes in their
     order, but for Re^(2/3) (dragLaw::twoThirdsPower); elementwise, so
@@ -2144,6 +2146,8 @@ void laneDragSums
 }
 
 
+// parcelArrays::volumes: volumeOf each parcel (a loop of this path's
+// registers; nParticle per parcel or one)
 void volumes
 (
     const label m,
@@ -2151,7 +2155,25 @@ void volumes
     const scalar n0,
     const float* __restrict__ r,
     scalar* __restrict__ vol
-);
+)
+{
+    if (nP)
+    {
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
+        {
+            vol[j] = parcelArrays::volumeOf(nP[j], r[j]);
+        }
+    }
+    else
+    {
+        #pragma GCC ivdep
+        for (label j = 0; j < m; ++j)
+        {
+            vol[j] = parcelArrays::volumeOf(n0, r[j]);
+        }
+    }
+}
 
 
 // The sums of the drag per parcel (parcelCloud::draggedSums): without the
@@ -2445,36 +2467,6 @@ void segmentRange
 )
 {
     provisionalRange<false>(col, m, x, v, dt, kMin, kMax, nullptr);
-}
-
-
-// parcelArrays::volumes: volumeOf each parcel (a loop of this path's
-// registers; nParticle per parcel or one)
-void volumes
-(
-    const label m,
-    const scalar* __restrict__ nP,
-    const scalar n0,
-    const float* __restrict__ r,
-    scalar* __restrict__ vol
-)
-{
-    if (nP)
-    {
-        #pragma GCC ivdep
-        for (label j = 0; j < m; ++j)
-        {
-            vol[j] = parcelArrays::volumeOf(nP[j], r[j]);
-        }
-    }
-    else
-    {
-        #pragma GCC ivdep
-        for (label j = 0; j < m; ++j)
-        {
-            vol[j] = parcelArrays::volumeOf(n0, r[j]);
-        }
-    }
 }
 
 
