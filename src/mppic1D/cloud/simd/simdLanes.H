@@ -37,6 +37,9 @@ Description
 #include "label.H"
 #include <cstdint>
 #include <cstring>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -323,6 +326,63 @@ mppic1D_lane lanesOf<1, 1> roundedToFloat<1>(const lanesOf<1, 1>& x)
 }
 
 
+#if defined(__x86_64__)
+// Four and eight floats to scalars on avx2 and avx512 (the only paths of
+// registers of four and eight scalars) in one instruction, vcvtps2pd:
+// GCC 12 lowers __builtin_convertvector of these floats into the two
+// halves' and their insertion, four or five instructions on the chain of
+// D_s = c/r^2 (the same bits: the widening is exact). The masked forms
+// of all lanes on avx512: GCC 12's unmasked ones warn of their undefined
+// source
+#define mppic1D_laneTarget(isa) \
+    __attribute__((always_inline, target(isa))) inline
+
+template<>
+mppic1D_laneTarget("avx2") lanesOf<4, 1> loadFloats<4>
+(
+    const float* __restrict__ p
+)
+{
+    return {_mm256_cvtps_pd(_mm_loadu_ps(p))};
+}
+
+template<>
+mppic1D_laneTarget("avx2") lanesOf<4, 1> roundedToFloat<4>
+(
+    const lanesOf<4, 1>& x
+)
+{
+    return {_mm256_cvtps_pd(_mm256_cvtpd_ps(x.a))};
+}
+
+template<>
+mppic1D_laneTarget("avx512f") lanesOf<8, 1> loadFloats<8>
+(
+    const float* __restrict__ p
+)
+{
+    return {_mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(p))};
+}
+
+template<>
+mppic1D_laneTarget("avx512f") lanesOf<8, 1> roundedToFloat<8>
+(
+    const lanesOf<8, 1>& x
+)
+{
+    return
+    {
+        _mm512_maskz_cvtps_pd
+        (
+            0xFF, _mm512_mask_cvtpd_ps(_mm256_setzero_ps(), 0xFF, x.a)
+        )
+    };
+}
+
+#undef mppic1D_laneTarget
+#endif
+
+
 //- Eight labels (segments) as scalars
 template<int W, int P>
 struct labelsOf
@@ -563,30 +623,49 @@ inline scalar laneTotal(const scalar* l)
 }
 
 
-//- Whether the m volumes are one (equal bits; integer or-reductions of
-//  eight at a time, which stop at the first eight that differ: volumes
-//  per parcel differ from the second parcel on)
-inline bool sameVolume(const label m, const scalar* __restrict__ vol)
+//- Whether the m values a are one (equal bits, U the unsigned integers of
+//  their size; integer or-reductions of eight at a time, which stop at
+//  the first eight that differ)
+template<class T, class U>
+inline bool sameBits(const label m, const T* __restrict__ a)
 {
-    uint64_t v0, differ = 0;
-    std::memcpy(&v0, vol, sizeof(v0));
+    U a0, differ = 0;
+    std::memcpy(&a0, a, sizeof(a0));
     label j = 0;
     for (; j + 8 <= m && differ == 0; j += 8)
     {
         for (label l = 0; l < 8; ++l)
         {
-            uint64_t vj;
-            std::memcpy(&vj, vol + j + l, sizeof(vj));
-            differ |= vj ^ v0;
+            U aj;
+            std::memcpy(&aj, a + j + l, sizeof(aj));
+            differ |= aj ^ a0;
         }
     }
     for (; j < m && differ == 0; ++j)
     {
-        uint64_t vj;
-        std::memcpy(&vj, vol + j, sizeof(vj));
-        differ |= vj ^ v0;
+        U aj;
+        std::memcpy(&aj, a + j, sizeof(aj));
+        differ |= aj ^ a0;
     }
     return differ == 0;
+}
+
+
+//- Whether the m volumes are one (sameBits: volumes per parcel differ
+//  from the second parcel on)
+inline bool sameVolume(const label m, const scalar* __restrict__ vol)
+{
+    return sameBits<scalar, uint64_t>(m, vol);
+}
+
+
+//- Whether the m radii are one: then so are the volumes of one nParticle
+//  (volumeOf is strictly increasing in r, and radii that differ, by a
+//  float's 6e-8 at least, give volumes apart by far more than a double's
+//  round-off)
+inline bool sameRadius(const label m, const float* __restrict__ r)
+{
+    return sameBits<float, uint32_t>(m, r);
 }
 
 } // End namespace mppic1D
