@@ -642,6 +642,26 @@ void Foam::mppic1D::gridSystem::assembleEnds
 }
 
 
+void Foam::mppic1D::gridSystem::lineariseStress
+(
+    const scalarField& thetaAbout,
+    const bool stress
+)
+{
+    // tau~ = tau0 + G theta~ [26] about thetaAbout, tau_ and G_ there (the
+    // arrays through local pointers, as in assembleFiltered)
+    const label n = tau0_.size();
+    const scalar* __restrict__ thetaP = thetaAbout.cdata();
+    const scalar* __restrict__ tauP = tau_.cdata();
+    const scalar* __restrict__ GP = G_.cdata();
+    scalar* __restrict__ t0P = tau0_.data();
+    for (label i = 0; i < n; ++i)
+    {
+        t0P[i] = stress ? tauP[i] - GP[i]*thetaP[i] : 0;
+    }
+}
+
+
 void Foam::mppic1D::gridSystem::backSubstitute
 (
     const columnGas& gas,
@@ -915,19 +935,13 @@ void Foam::mppic1D::gridSystem::solve
         const scalar* __restrict__ pbP = pb.cdata();
         const scalar* __restrict__ aP = a.cdata();
         const scalar* __restrict__ thetaP = theta.cdata();
-        const scalar* __restrict__ tauP = tau_.cdata();
-        const scalar* __restrict__ GP = G_.cdata();
         scalar* __restrict__ p0P = p0_.data();
-        scalar* __restrict__ t0P = tau0_.data();
         for (label i = 0; i < N; ++i)
         {
             p0P[i] = pP[i] - paP[i]*aP[i] - pbP[i]*thetaP[i];
         }
-        for (label i = 0; i < N; ++i)
-        {
-            t0P[i] = stress ? tauP[i] - GP[i]*thetaP[i] : 0;
-        }
     }
+    lineariseStress(theta, stress);
 
     // The paper linearises tau about theta^n [26]. With stressIterations
     // > 0 the stress is re-linearised about the last theta~ and the system
@@ -1021,7 +1035,7 @@ void Foam::mppic1D::gridSystem::solve
         if (iter > 0 && max(mag(thetaNew - thetaPrev)) < 1e-12) break;
         thetaPrev = thetaNew;
         stressModel.correct(thetaNew, tau_, G_);
-        forAll(tau0_, i) tau0_[i] = tau_[i] - G_[i]*thetaNew[i];
+        lineariseStress(thetaNew, true);
     }
 
     backSubstitute(gas, cloud, interpolation, forcing);

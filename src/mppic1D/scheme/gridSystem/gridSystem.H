@@ -238,6 +238,10 @@ class gridSystem
             Field<vector2D>& R
         );
 
+        //- tau0_ of [26], the stress linearised about thetaAbout from
+        //  tau_ and G_ there (0 without a stress model)
+        void lineariseStress(const scalarField& thetaAbout, const bool stress);
+
         //- p~, tau~, M^{n+1}, Q and the parcel forcing from X_
         void backSubstitute
         (
